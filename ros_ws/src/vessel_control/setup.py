@@ -1,0 +1,23 @@
+from setuptools import find_packages, setup
+
+package_name = 'vessel_control'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    description='Control laws and controller nodes of the marine vessel emulator',
+    license='Apache-2.0',
+    entry_points={
+        'console_scripts': [
+            'thrust_allocator = vessel_control.nodes.thrust_allocator:main',
+            'station_keeping = vessel_control.nodes.station_keeping:main',
+        ],
+    },
+)
