@@ -1,0 +1,56 @@
+"""Vessel parameter files: locate, load, apply overrides, convert units. No ROS imports.
+
+A vessel file `params/<vessel>.yaml` has the sections `model` (passed to the model class),
+`sensors` (one entry per emulated sensor) and optionally `environment` and `initial` defaults.
+Overrides are flat dotted keys, e.g. {'model.mass_surge': 110.0, 'sensors.imu.rate': 50}.
+"""
+import copy
+import os
+
+import yaml
+
+from .units import convert_tree
+
+_SOURCE_PARAMS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'params')
+
+
+def params_dir():
+    """The installed share/vessel_sim/params, or the source tree's when run as a library."""
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        installed = os.path.join(get_package_share_directory('vessel_sim'), 'params')
+        if os.path.isdir(installed):
+            return installed
+    except Exception:  # not installed (library use from a source checkout)
+        pass
+    return _SOURCE_PARAMS
+
+
+def load_yaml(path):
+    with open(path) as f:
+        data = yaml.safe_load(f) or {}
+    if not isinstance(data, dict):
+        raise ValueError(f"{path}: expected a mapping at the top level")
+    return data
+
+
+def load_vessel_config(vessel, path=None, overrides=None):
+    """Load a vessel's parameter file, apply dotted overrides, convert unit strings to SI."""
+    path = path or os.path.join(params_dir(), f'{vessel}.yaml')
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"no parameter file for vessel '{vessel}': {path}")
+    tree = load_yaml(path)
+    for key, value in (overrides or {}).items():
+        set_dotted(tree, key, value)
+    return convert_tree(tree)
+
+
+def set_dotted(tree, key, value):
+    """tree['a']['b'] = value for key 'a.b', creating dicts on the way."""
+    parts = key.split('.')
+    node = tree
+    for p in parts[:-1]:
+        if not isinstance(node.get(p), dict):
+            node[p] = {}
+        node = node[p]
+    node[parts[-1]] = copy.deepcopy(value)

@@ -1,0 +1,104 @@
+"""The world around a vessel: water, current, wind, seabed and structures. No ROS imports.
+
+The environment is configured from the `environment` section of a scenario (SI, NED, angles in rad):
+
+    current: {speed: 0.3, direction: 1.5708,          # direction the water flows TOWARDS, from north
+              variation: {amplitude: 0.05, period: 300.0}}   # optional slow sinusoidal speed change
+    wind: {speed: 12.0, direction: 2.53}              # true wind, direction it comes FROM
+    seabed_depth: 15.0                                # [m] flat seabed, .inf for none
+    walls: [{north: 20.0, east: 0.0, normal_heading: 3.1416}]   # vertical planes for range sonars
+    water_density: 1025.0
+    waves: {...}                                      # see environment/waves.py (hydrofoil)
+"""
+import math
+
+import numpy as np
+
+from ..models.base import GRAVITY, ParameterError
+
+ATMOSPHERIC_PRESSURE = 101325.0  # Pa
+
+
+class Environment:
+    def __init__(self, config=None, seed=0):
+        config = dict(config or {})
+        self.water_density = _positive(config, 'water_density', 1025.0)
+        self.air_density = _positive(config, 'air_density', 1.225)
+        self.gravity = _positive(config, 'gravity', GRAVITY)
+        self.atmospheric_pressure = _positive(config, 'atmospheric_pressure', ATMOSPHERIC_PRESSURE)
+        current = dict(config.get('current') or {})
+        self.current_speed = _nonneg(current, 'speed', 0.0, 'environment.current.speed')
+        self.current_direction = float(current.get('direction', 0.0))
+        variation = dict(current.get('variation') or {})
+        self.current_amplitude = _nonneg(variation, 'amplitude', 0.0,
+                                         'environment.current.variation.amplitude')
+        self.current_period = _positive(variation, 'period', 600.0,
+                                        'environment.current.variation.period')
+        # The phase of the slow variation is the only random element of the world: seeded.
+        self.current_phase = float(np.random.default_rng(seed).uniform(0.0, 2.0 * math.pi))
+        wind = dict(config.get('wind') or {})
+        self.wind_speed = _nonneg(wind, 'speed', 0.0, 'environment.wind.speed')
+        self.wind_direction = float(wind.get('direction', 0.0))
+        self.seabed_depth = float(config.get('seabed_depth', math.inf))
+        if not self.seabed_depth > 0.0:
+            raise ParameterError('environment.seabed_depth', self.seabed_depth, '> 0 (or .inf)')
+        self.walls = [_wall(w) for w in (config.get('walls') or [])]
+        self.waves = None
+        if config.get('waves'):
+            from .waves import make_waves
+            self.waves = make_waves(config['waves'], seed=seed + 1, gravity=self.gravity)
+
+    def current_ned(self, t, position=None):
+        """Water velocity in NED [m/s] (uniform in space, slow sinusoid in time if configured)."""
+        speed = self.current_speed
+        if self.current_amplitude > 0.0:
+            speed += self.current_amplitude * math.sin(2.0 * math.pi * t / self.current_period
+                                                       + self.current_phase)
+        return np.array([speed * math.cos(self.current_direction),
+                         speed * math.sin(self.current_direction), 0.0])
+
+    def wind_ned(self, t):
+        """True wind velocity vector in NED [m/s] (the air moves towards direction + pi)."""
+        to = self.wind_direction + math.pi
+        return np.array([self.wind_speed * math.cos(to), self.wind_speed * math.sin(to), 0.0])
+
+    def altitude(self, position):
+        """Height of a point above the seabed [m] (inf without a seabed)."""
+        return self.seabed_depth - position[2]
+
+    def range_to_walls(self, origin, direction):
+        """Distance along a unit NED direction from `origin` to the nearest wall, or inf."""
+        best = math.inf
+        for point, normal in self.walls:
+            denom = float(np.dot(direction, normal))
+            if denom >= -1e-9:       # parallel, or facing away from the wall's front side
+                continue
+            d = float(np.dot(point - origin, normal)) / denom
+            if 0.0 <= d < best:
+                best = d
+        return best
+
+    def pressure(self, depth):
+        """Absolute hydrostatic pressure at a depth [Pa]."""
+        return self.atmospheric_pressure + self.water_density * self.gravity * max(depth, 0.0)
+
+
+def _wall(w):
+    heading = float(w.get('normal_heading', 0.0))  # direction the wall's face looks towards
+    point = np.array([float(w.get('north', 0.0)), float(w.get('east', 0.0)), 0.0])
+    normal = np.array([math.cos(heading), math.sin(heading), 0.0])
+    return point, normal
+
+
+def _positive(cfg, key, default, name=None):
+    v = float(cfg.get(key, default))
+    if not v > 0.0 or not math.isfinite(v):
+        raise ParameterError(name or 'environment.' + key, v, '> 0')
+    return v
+
+
+def _nonneg(cfg, key, default, name):
+    v = float(cfg.get(key, default))
+    if not v >= 0.0 or not math.isfinite(v):
+        raise ParameterError(name, v, '>= 0')
+    return v

@@ -1,0 +1,184 @@
+"""The interface every vessel model implements, and the helpers they share.
+
+No ROS imports here: models are plain Python so they can run as a library (batch and Monte Carlo
+runs) and be unit-tested without a ROS graph.
+
+State layout (all models): x[0:6] = eta = [north, east, down, roll, pitch, heading] in NED with ZYX
+Euler angles; x[6:12] = nu = [u, v, w, p, q, r] body FRD velocities relative to the earth; x[12:]
+model-specific states (actuator positions, shaft speeds, tank contents...). Degrees of freedom a
+model does not have keep zero derivatives.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+GRAVITY = 9.80665  # m/s^2, standard gravity
+
+
+class ParameterError(ValueError):
+    """An invalid parameter: the message names the parameter, its value and the allowed range."""
+
+    def __init__(self, name, value, allowed):
+        self.name, self.value, self.allowed = name, value, allowed
+        super().__init__(f"invalid parameter '{name}' = {value!r}: allowed {allowed}")
+
+
+@dataclass
+class CommandField:
+    """One commanded quantity a model accepts: size 1 for a scalar, n for an array."""
+    size: int
+    low: float
+    high: float
+    default: float = 0.0
+    integer: bool = False  # e.g. a valve line-up
+
+
+@dataclass
+class Truth:
+    """Ground truth at one instant, the input of every emulated sensor. SI, NED/FRD."""
+    t: float
+    position: np.ndarray            # NED [m]
+    euler: np.ndarray               # roll, pitch, heading [rad]
+    velocity: np.ndarray            # body FRD, relative to the earth [m/s]
+    angular_velocity: np.ndarray    # body FRD p, q, r [rad/s]
+    specific_force: np.ndarray      # body FRD, accelerometer reading without noise [m/s^2]
+    water_velocity: np.ndarray      # body FRD velocity relative to the water [m/s]
+    extra: dict = field(default_factory=dict)  # model-specific (e.g. hydrofoil sensor height)
+
+
+def rotation_ned_from_body(roll, pitch, yaw):
+    """R such that v_ned = R @ v_body (ZYX Euler angles)."""
+    cr, sr = np.cos(roll), np.sin(roll)
+    cp, sp = np.cos(pitch), np.sin(pitch)
+    cy, sy = np.cos(yaw), np.sin(yaw)
+    return np.array([
+        [cy * cp, -sy * cr + cy * sp * sr, sy * sr + cy * cr * sp],
+        [sy * cp, cy * cr + sr * sp * sy, -cy * sr + sp * sy * cr],
+        [-sp, cp * sr, cp * cr],
+    ])
+
+
+def euler_rate_matrix(roll, pitch):
+    """T such that d(roll, pitch, yaw)/dt = T @ (p, q, r); singular at pitch = +-90 deg."""
+    cr, sr = np.cos(roll), np.sin(roll)
+    cp, tp = np.cos(pitch), np.tan(pitch)
+    return np.array([
+        [1.0, sr * tp, cr * tp],
+        [0.0, cr, -sr],
+        [0.0, sr / cp, cr / cp],
+    ])
+
+
+def kinematics(eta, nu):
+    """d eta / dt from body velocities (the 6-DOF kinematic equations)."""
+    R = rotation_ned_from_body(*eta[3:6])
+    T = euler_rate_matrix(eta[3], eta[4])
+    return np.concatenate([R @ nu[0:3], T @ nu[3:6]])
+
+
+def wrap_angle(a):
+    """Wrap to (-pi, pi]."""
+    return -((-a + np.pi) % (2.0 * np.pi) - np.pi)
+
+
+def first_order_rate_limited(position, command, time_constant, rate_limit):
+    """Derivative of an actuator following `command` with a first-order lag and a rate limit."""
+    rate = (command - position) / time_constant if time_constant > 0 else 0.0
+    return np.clip(rate, -rate_limit, rate_limit)
+
+
+class VesselModel:
+    """Base class. Subclasses set `name`, `default_dt`, `command_fields`, `extra_state_names` and
+    implement `derivatives`; they may override `initial_state`, `actuator_state`, `events`."""
+
+    name = 'base'
+    default_dt = 0.01
+    command_fields: dict = {}
+    extra_state_names: tuple = ()
+
+    def __init__(self, params):
+        self.params = dict(params)
+
+    # ---- parameters -------------------------------------------------------------------------
+    def param(self, key, low=None, high=None, low_open=False):
+        """Fetch a required numeric parameter and check it against its allowed range."""
+        if key not in self.params:
+            raise ParameterError(key, None, 'a number (missing)')
+        value = self.params[key]
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
+            raise ParameterError(key, value, _range_text(low, high, low_open))
+        if (low is not None and (value < low or (low_open and value == low))) or \
+                (high is not None and value > high):
+            raise ParameterError(key, value, _range_text(low, high, low_open))
+        return float(value)
+
+    # ---- state ------------------------------------------------------------------------------
+    @property
+    def state_size(self):
+        return 12 + len(self.extra_state_names)
+
+    def initial_state(self, initial=None):
+        """Initial state from a dict with any of north, east, down, roll, pitch, heading, u, v, w,
+        p, q, r and the model's extra state names (SI, rad)."""
+        initial = dict(initial or {})
+        names = ('north', 'east', 'down', 'roll', 'pitch', 'heading', 'u', 'v', 'w', 'p', 'q', 'r') \
+            + tuple(self.extra_state_names)
+        x = np.zeros(self.state_size)
+        for i, n in enumerate(names):
+            if n in initial:
+                x[i] = float(initial.pop(n))
+        if initial:
+            raise ParameterError('initial.' + sorted(initial)[0], None, 'one of ' + ', '.join(names))
+        return x
+
+    def default_command(self):
+        return {k: np.full(f.size, f.default) for k, f in self.command_fields.items()}
+
+    def derivatives(self, t, x, cmd, env):
+        raise NotImplementedError
+
+    def post_step(self, x):
+        """Called after each integration step (e.g. wrap heading). Returns the state."""
+        x[5] = x[5] % (2.0 * np.pi)
+        return x
+
+    # ---- outputs ----------------------------------------------------------------------------
+    def truth(self, t, x, cmd, env):
+        """Ground truth for sensors; specific force from the model's own acceleration."""
+        xdot = self.derivatives(t, x, cmd, env)
+        nu = x[6:12]
+        v, w = nu[0:3], nu[3:6]
+        R = rotation_ned_from_body(*x[3:6])
+        accel = xdot[6:9] + np.cross(w, v)  # inertial acceleration, body axes
+        specific_force = accel - R.T @ np.array([0.0, 0.0, env.gravity])
+        current_body = R.T @ env.current_ned(t, x[0:3])
+        return Truth(t=t, position=x[0:3].copy(), euler=x[3:6].copy(), velocity=v.copy(),
+                     angular_velocity=w.copy(), specific_force=specific_force,
+                     water_velocity=v - current_body)
+
+    def actuator_state(self, x, cmd):
+        """Dict of vessel_msgs/ActuatorState fields (SI, ROS sign convention)."""
+        return {}
+
+    def events(self, t, x, env):
+        """List of (level, name, message) for conditions to report on /diagnostics."""
+        return []
+
+
+def _range_text(low, high, low_open):
+    if low is not None and high is not None:
+        return f"[{low}, {high}]"
+    if low is not None:
+        return f"> {low}" if low_open else f">= {low}"
+    if high is not None:
+        return f"<= {high}"
+    return 'a finite number'
+
+
+def rk4_step(model, t, x, cmd, env, dt):
+    """One fixed-step classical Runge-Kutta step with the command held over the step."""
+    k1 = model.derivatives(t, x, cmd, env)
+    k2 = model.derivatives(t + 0.5 * dt, x + 0.5 * dt * k1, cmd, env)
+    k3 = model.derivatives(t + 0.5 * dt, x + 0.5 * dt * k2, cmd, env)
+    k4 = model.derivatives(t + dt, x + dt * k3, cmd, env)
+    return model.post_step(x + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4))

@@ -1,0 +1,14 @@
+"""Test set-up shared by unit and topic-level tests.
+
+Unit tests import the packages straight from the source tree (no build needed). Topic-level tests
+start the installed executables (scripts/setup builds them) as separate processes, each test in its
+own ROS_DOMAIN_ID with localhost-only discovery.
+"""
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+for pkg in ('vessel_sim', 'vessel_control'):
+    path = os.path.join(ROOT, 'ros_ws', 'src', pkg)
+    if path not in sys.path:
+        sys.path.insert(0, path)
