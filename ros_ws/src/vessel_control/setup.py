@@ -18,6 +18,10 @@ setup(
         'console_scripts': [
             'thrust_allocator = vessel_control.nodes.thrust_allocator:main',
             'station_keeping = vessel_control.nodes.station_keeping:main',
+            'depth_pitch = vessel_control.nodes.depth_pitch:main',
+            'trim = vessel_control.nodes.trim:main',
+            'heading = vessel_control.nodes.heading:main',
+            'foil_height = vessel_control.nodes.foil_height:main',
         ],
     },
 )

@@ -23,6 +23,8 @@ setup(
         'console_scripts': [
             'plant = vessel_sim.nodes.plant:main',
             'recorder = vessel_sim.nodes.recorder:main',
+            'player = vessel_sim.nodes.player:main',
+            'manoeuvre = vessel_sim.nodes.manoeuvre:main',
         ],
     },
 )

@@ -1,0 +1,136 @@
+"""ROS plumbing shared by every node of the emulator (plant, controllers, tools).
+
+- `declare_checked`: a ROS parameter with a range; a bad value ends the process with one line.
+- `Diagnostics`: rate-limited reporting on /diagnostics with counters per condition.
+- `run_node`: spin a node, turning ParameterError and Ctrl-C into a clean one-line exit.
+- `sim_time_param`: nodes run on /clock by default (DESIGN.md section 3, "Time").
+"""
+import math
+import sys
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile, ReliabilityPolicy, HistoryPolicy, DurabilityPolicy
+
+from ..models.base import ParameterError
+
+# Commands and sensors: reliable, keep the last 10 (the rosbag2 default a player would offer).
+RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                      history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.VOLATILE)
+CLOCK_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                       history=HistoryPolicy.KEEP_LAST)
+
+
+def declare_checked(node, name, default, low=None, high=None, choices=None, low_open=False):
+    """Declare a parameter and validate it; raises ParameterError naming it and its range."""
+    value = node.declare_parameter(name, default).value
+    if choices is not None:
+        if value not in choices:
+            raise ParameterError(name, value, 'one of ' + ', '.join(map(str, choices)))
+        return value
+    if isinstance(default, (int, float)) and not isinstance(default, bool):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise ParameterError(name, value, _range(low, high, low_open))
+        if (low is not None and (value < low or (low_open and value == low))) or \
+                (high is not None and value > high):
+            raise ParameterError(name, value, _range(low, high, low_open))
+    return value
+
+
+def _range(low, high, low_open):
+    if low is not None and high is not None:
+        return f"({low}, {high}]" if low_open else f"[{low}, {high}]"
+    if low is not None:
+        return f"> {low}" if low_open else f">= {low}"
+    if high is not None:
+        return f"<= {high}"
+    return 'a finite number'
+
+
+def use_sim_time_override():
+    return [Parameter('use_sim_time', Parameter.Type.BOOL, True)]
+
+
+class Diagnostics:
+    """Counts conditions (rejected commands, dropouts, timeouts...) and publishes them on
+    /diagnostics at most every `period` seconds of sim time, and at once for a new condition."""
+
+    def __init__(self, node, hardware_id, period=1.0):
+        self.node = node
+        self.hardware_id = hardware_id
+        self.period = period
+        self.pub = node.create_publisher(DiagnosticArray, '/diagnostics', RELIABLE)
+        self.counts = {}
+        self.last_message = {}
+        self.levels = {}
+        self.last_publish = -math.inf
+
+    def report(self, name, message, level=DiagnosticStatus.WARN, stamp=None):
+        new = name not in self.counts
+        self.counts[name] = self.counts.get(name, 0) + 1
+        self.last_message[name] = message
+        self.levels[name] = level
+        if new or self.counts[name] <= 3:
+            log = self.node.get_logger().error if level >= DiagnosticStatus.ERROR \
+                else self.node.get_logger().warning
+            log(f'{name}: {message}')
+        if new:
+            self.publish(stamp)
+
+    def clear(self, name):
+        """Mark a condition as gone (level OK) while keeping its count."""
+        if name in self.levels and self.levels[name] != DiagnosticStatus.OK:
+            self.levels[name] = DiagnosticStatus.OK
+            self.last_message[name] = 'ok'
+
+    def maybe_publish(self, t, stamp=None):
+        if t - self.last_publish >= self.period:
+            self.last_publish = t
+            self.publish(stamp)
+
+    def publish(self, stamp=None):
+        msg = DiagnosticArray()
+        msg.header.stamp = stamp if stamp is not None else self.node.get_clock().now().to_msg()
+        ns = self.node.get_namespace().rstrip('/')
+        for name, count in sorted(self.counts.items()):
+            st = DiagnosticStatus()
+            st.level = self.levels[name]
+            st.name = f'{ns}/{self.node.get_name()}: {name}'
+            st.hardware_id = self.hardware_id
+            st.message = self.last_message[name]
+            st.values = [KeyValue(key='count', value=str(count))]
+            msg.status.append(st)
+        if not msg.status:
+            st = DiagnosticStatus(level=DiagnosticStatus.OK, name=f'{ns}/{self.node.get_name()}',
+                                  hardware_id=self.hardware_id, message='ok')
+            msg.status.append(st)
+        self.pub.publish(msg)
+
+
+def run_node(factory, args=None, spin=None):
+    """Create a node with `factory()` and spin it. A ParameterError ends the process with one
+    line on stderr naming the parameter and exit code 2; SIGINT/SIGTERM end it cleanly."""
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = factory()
+        if spin is not None:
+            spin(node)
+        else:
+            rclpy.spin(node)
+    except ParameterError as e:
+        print(f'{sys.argv[0].rsplit("/", 1)[-1]}: {e}', file=sys.stderr)
+        code = 2
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            close = getattr(node, 'close', None)
+            if close is not None:
+                close()
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.try_shutdown()
+    sys.exit(code)
