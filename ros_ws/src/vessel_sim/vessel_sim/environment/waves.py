@@ -1,0 +1,154 @@
+"""Linear (Airy) deep-water waves: one regular wave or an irregular long-crested sea. No ROS.
+
+Configured from the `waves:` entry of a scenario's environment (SI, rad):
+
+    waves: {type: regular, height: 0.61, period: 5.41, direction: 0.0, phase: 0.0}
+    waves: {type: irregular, spectrum: ittc, significant_height: 1.22, peak_period: 5.5,
+            components: 200, omega_min: 0.3, omega_max: 3.0, direction: 0.0}
+
+- `direction` is where the waves come FROM, clockwise from north (like wind): a craft heading
+  north meets a head sea with direction 0.
+- `height` is crest to trough (amplitude = height / 2); a regular wave may give `wavelength`
+  instead of `period` (deep water: omega^2 = g k).
+- Spectra, by significant height Hs and peak period Tp (omega_p = 2 pi / Tp):
+  `ittc` (ITTC two-parameter / Bretschneider) S = 5/16 Hs^2 wp^4 w^-5 exp(-1.25 (wp/w)^4);
+  `pierson_moskowitz` the same shape with wp fixed by Hs (fully developed sea, ITTC 1978:
+  S = A w^-5 exp(-B w^-4), B = 3.11/Hs^2 [m^2], A = 5/16 Hs^2 wp^4, wp^4 = B/1.25);
+  `jonswap` the ITTC shape times gamma^exp(-(w - wp)^2 / (2 s^2 wp^2)), s = 0.07 below wp,
+  0.09 above, normalised by (1 - 0.287 ln gamma) (DNV-RP-C205 3.5.5), default gamma 3.3.
+- An irregular sea is the sum of `components` regular waves at the mid-points of equal bins of
+  [omega_min, omega_max], amplitude sqrt(2 S(w) dw), phases uniform in [0, 2 pi) from
+  numpy.random.default_rng(seed). The record repeats after 2 pi / dw (465 s for 200 components
+  over 0.3-3.0 rad/s).
+- Orbital velocity of the water particles at a point `depth` below the calm surface (positive
+  down): amplitude a w exp(-k depth), horizontal along the travel direction in phase with the
+  elevation, vertical 90 deg ahead. Above the calm surface (depth < 0, inside a crest) the
+  velocity is held at its surface value (no exponential growth; a simple stretching choice).
+"""
+import math
+
+import numpy as np
+
+from ..models.base import ParameterError
+
+SPECTRA = ('ittc', 'pierson_moskowitz', 'jonswap')
+
+
+class WaveField:
+    """A sum of long-crested regular components sharing one travel direction."""
+
+    def __init__(self, amplitude, omega, phase, direction_from, gravity):
+        self.amplitude = np.asarray(amplitude, dtype=float)
+        self.omega = np.asarray(omega, dtype=float)
+        self.phase = np.asarray(phase, dtype=float)
+        self.wavenumber = self.omega ** 2 / gravity          # deep-water dispersion
+        travel = direction_from + math.pi
+        self.cos_dir, self.sin_dir = math.cos(travel), math.sin(travel)
+        self.velocity_amplitude = self.amplitude * self.omega
+
+    def _argument(self, t, north, east):
+        along = np.asarray(north, float) * self.cos_dir + np.asarray(east, float) * self.sin_dir
+        return np.multiply.outer(self.wavenumber, along) - (self.omega * t - self.phase)[
+            (...,) + (None,) * np.ndim(along)]
+
+    def elevation(self, t, north, east):
+        """Surface elevation above the calm level [m] (positive up) at the given point(s)."""
+        arg = self._argument(t, north, east)
+        return np.tensordot(self.amplitude, np.cos(arg), axes=1)
+
+    def orbital_velocity(self, t, north, east, depth):
+        """Water-particle velocity in NED [m/s] at point(s) `depth` below the calm surface;
+        shape (..., 3) for points of shape (...)."""
+        return self.sample(t, north, east, depth)[1]
+
+    def sample(self, t, north, east, depth):
+        """(elevation, NED orbital velocity) at the same points, sharing the trigonometry."""
+        arg = self._argument(t, north, east)
+        c, s = np.cos(arg), np.sin(arg)
+        eta = np.tensordot(self.amplitude, c, axes=1)
+        d = np.maximum(np.asarray(depth, float), 0.0)
+        decay = np.exp(-np.multiply.outer(self.wavenumber, d)) * self.velocity_amplitude[
+            (...,) + (None,) * np.ndim(d)]
+        horizontal = np.sum(decay * c, axis=0)
+        up = np.sum(decay * s, axis=0)
+        vel = np.stack([horizontal * self.cos_dir, horizontal * self.sin_dir, -up], axis=-1)
+        return eta, vel
+
+    @property
+    def variance(self):
+        """Variance of the elevation record [m^2] (sum of a^2 / 2)."""
+        return float(np.sum(self.amplitude ** 2) / 2.0)
+
+
+def spectrum_density(kind, omega, significant_height, peak_period=None, gamma=3.3):
+    """One-sided wave spectrum S(omega) [m^2 s] (see the module docstring)."""
+    w = np.asarray(omega, dtype=float)
+    hs = significant_height
+    if kind == 'pierson_moskowitz':
+        wp4 = 3.11 / hs ** 2 / 1.25
+    else:
+        wp4 = (2.0 * math.pi / peak_period) ** 4
+    s = 5.0 / 16.0 * hs ** 2 * wp4 / w ** 5 * np.exp(-1.25 * wp4 / w ** 4)
+    if kind == 'jonswap':
+        wp = wp4 ** 0.25
+        sigma = np.where(w <= wp, 0.07, 0.09)
+        s = s * (1.0 - 0.287 * math.log(gamma)) * gamma ** np.exp(
+            -(w - wp) ** 2 / (2.0 * sigma ** 2 * wp ** 2))
+    return s
+
+
+def make_waves(config, seed, gravity):
+    """A WaveField from a scenario's `waves:` mapping (see the module docstring)."""
+    cfg = dict(config)
+    kind = cfg.pop('type', 'regular')
+    direction = _number(cfg.pop('direction', 0.0), 'direction')
+    if kind == 'regular':
+        height = _number(cfg.pop('height', None), 'height', low=0.0)
+        if 'wavelength' in cfg:
+            length = _number(cfg.pop('wavelength'), 'wavelength', low=0.0, low_open=True)
+            omega = math.sqrt(gravity * 2.0 * math.pi / length)
+        else:
+            omega = 2.0 * math.pi / _number(cfg.pop('period', None), 'period', low=0.0,
+                                            low_open=True)
+        phase = _number(cfg.pop('phase', 0.0), 'phase')
+        _no_more(cfg)
+        return WaveField([height / 2.0], [omega], [phase], direction, gravity)
+    if kind != 'irregular':
+        raise ParameterError('environment.waves.type', kind, 'regular or irregular')
+    spectrum = cfg.pop('spectrum', 'ittc')
+    if spectrum not in SPECTRA:
+        raise ParameterError('environment.waves.spectrum', spectrum, ', '.join(SPECTRA))
+    hs = _number(cfg.pop('significant_height', None), 'significant_height', low=0.0,
+                 low_open=True)
+    tp = None
+    if spectrum != 'pierson_moskowitz':
+        tp = _number(cfg.pop('peak_period', None), 'peak_period', low=0.0, low_open=True)
+    gamma = _number(cfg.pop('gamma', 3.3), 'gamma', low=1.0) if spectrum == 'jonswap' else 3.3
+    n = cfg.pop('components', 200)
+    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+        raise ParameterError('environment.waves.components', n, 'an integer >= 1')
+    w_min = _number(cfg.pop('omega_min', 0.3), 'omega_min', low=0.0, low_open=True)
+    w_max = _number(cfg.pop('omega_max', 3.0), 'omega_max', low=w_min, low_open=True)
+    _no_more(cfg)
+    dw = (w_max - w_min) / n
+    omega = w_min + (np.arange(n) + 0.5) * dw
+    amplitude = np.sqrt(2.0 * spectrum_density(spectrum, omega, hs, tp, gamma) * dw)
+    phase = np.random.default_rng(seed).uniform(0.0, 2.0 * math.pi, n)
+    return WaveField(amplitude, omega, phase, direction, gravity)
+
+
+def _number(value, key, low=None, low_open=False):
+    name = 'environment.waves.' + key
+    if value is None:
+        raise ParameterError(name, None, 'a number (missing)')
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ParameterError(name, value, 'a finite number')
+    if low is not None and (value < low or (low_open and value == low)):
+        raise ParameterError(name, value, f"> {low}" if low_open else f">= {low}")
+    return float(value)
+
+
+def _no_more(cfg):
+    if cfg:
+        raise ParameterError('environment.waves.' + sorted(cfg)[0], cfg[sorted(cfg)[0]],
+                             'not a waves setting')
