@@ -21,6 +21,7 @@ _FACTORS = {
     # angles
     'rad': 1.0, 'deg': math.pi / 180.0, 'rad/s': 1.0, 'deg/s': math.pi / 180.0,
     'rpm': 2.0 * math.pi / 60.0, 'rev/s': 2.0 * math.pi,
+    '1/deg': 180.0 / math.pi,   # a slope per degree, e.g. a lift coefficient per flap degree
     # pressure, density, areas, volumes, inertias, power
     'Pa': 1.0, 'kPa': 1000.0, 'bar': 1.0e5, 'psi': 6894.757293168,
     'kg/m^3': 1.0, 'slug/ft^3': 515.378818,
