@@ -23,8 +23,14 @@ CLOCK_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
 
 
 def declare_checked(node, name, default, low=None, high=None, choices=None, low_open=False):
-    """Declare a parameter and validate it; raises ParameterError naming it and its range."""
-    value = node.declare_parameter(name, default).value
+    """Declare a parameter (or take the already-declared override) and validate it; raises
+    ParameterError naming it and its allowed range."""
+    if node.has_parameter(name):
+        value = node.get_parameter(name).value
+        if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+    else:
+        value = node.declare_parameter(name, default).value
     if choices is not None:
         if value not in choices:
             raise ParameterError(name, value, 'one of ' + ', '.join(map(str, choices)))
@@ -46,6 +52,36 @@ def _range(low, high, low_open):
     if high is not None:
         return f"<= {high}"
     return 'a finite number'
+
+
+def fill_message(msg, fields, path=''):
+    """Set nested message fields from a dict (as written in scenario files); returns msg.
+    Unknown field names raise ParameterError naming the full path."""
+    for key, value in fields.items():
+        if not hasattr(msg, key):
+            raise ParameterError(path + key, value, 'a field of ' + type(msg).__name__)
+        if isinstance(value, dict):
+            fill_message(getattr(msg, key), value, f'{path}{key}.')
+        else:
+            current = getattr(msg, key)
+            if isinstance(current, float):
+                value = float(value)
+            setattr(msg, key, value)
+    return msg
+
+
+def message_type(name):
+    """'geometry_msgs/msg/PoseStamped' (or 'geometry_msgs/PoseStamped') -> the class."""
+    import importlib
+    parts = name.split('/')
+    if len(parts) == 2:
+        parts = [parts[0], 'msg', parts[1]]
+    if len(parts) != 3:
+        raise ParameterError('type', name, 'pkg/msg/Type')
+    try:
+        return getattr(importlib.import_module(f'{parts[0]}.{parts[1]}'), parts[2])
+    except (ImportError, AttributeError):
+        raise ParameterError('type', name, 'an installed message type')
 
 
 def use_sim_time_override():
