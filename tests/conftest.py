@@ -8,7 +8,22 @@ import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 for pkg in ('vessel_sim', 'vessel_control'):
     path = os.path.join(ROOT, 'ros_ws', 'src', pkg)
     if path not in sys.path:
         sys.path.insert(0, path)
+
+# Topic-level tests: discovery never leaves this host.
+os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture
+def ros_graph(tmp_path):
+    """Processes and a probe node in a ROS domain of the test's own."""
+    from graph import RosGraph
+    g = RosGraph(tmp_path)
+    yield g
+    g.close()

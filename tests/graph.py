@@ -1,0 +1,107 @@
+"""Topic-level test support: nodes as separate processes, a probe node in the test process.
+
+Each `RosGraph` gets its own ROS_DOMAIN_ID (discovery is localhost-only, see conftest.py), so
+tests never see each other's traffic, even when a process outlives its test.
+"""
+import itertools
+import os
+import signal
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, 'ros_ws', 'src', 'vessel_sim'))
+from vessel_sim.tools.ros2run import executable_path  # noqa: E402
+
+_BASE = int(os.environ.get('VESSEL_TEST_DOMAIN_BASE', os.getpid() % 50))
+_counter = itertools.count()
+
+
+def next_domain_id():
+    return 20 + (_BASE + next(_counter)) % 80   # 20..99, clear of the default domain 0
+
+
+class RosGraph:
+    def __init__(self, tmp_path):
+        self.domain_id = next_domain_id()
+        self.tmp = tmp_path
+        self.env = dict(os.environ, ROS_DOMAIN_ID=str(self.domain_id),
+                        ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+        self.procs = []
+        self.context = None
+        self.node = None
+
+    # -- processes -----------------------------------------------------------------------------
+    def start(self, package, executable, *args, ns=None, params=None, name=None):
+        ros = ['--ros-args']
+        if ns:
+            ros += ['-r', f'__ns:={ns}']
+        for k, v in (params or {}).items():
+            ros += ['-p', f'{k}:={_text(v)}']
+        cmd = [executable_path(package, executable), *args] + (ros if len(ros) > 1 else [])
+        log = open(self.tmp / f'{name or executable}-{len(self.procs)}.log', 'w+')
+        proc = subprocess.Popen(cmd, env=self.env, stdout=log, stderr=subprocess.STDOUT,
+                                stdin=subprocess.DEVNULL)
+        self.procs.append((proc, log))
+        return proc
+
+    def output(self, proc):
+        for p, log in self.procs:
+            if p is proc:
+                log.flush()
+                log.seek(0)
+                return log.read()
+        return ''
+
+    def stop(self, proc, sig=signal.SIGINT, timeout=10.0):
+        if proc.poll() is None:
+            proc.send_signal(sig)
+            try:
+                proc.wait(timeout)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+        return proc.returncode
+
+    def close(self):
+        for proc, log in self.procs:
+            self.stop(proc)
+            log.close()
+        if self.node is not None:
+            self.node.destroy_node()
+            self.context.try_shutdown()
+
+    # -- the probe node in this process --------------------------------------------------------
+    def probe(self):
+        if self.node is None:
+            import rclpy
+            self.context = rclpy.Context()
+            rclpy.init(context=self.context, domain_id=self.domain_id)
+            self.node = rclpy.create_node('test_probe', context=self.context)
+            from rclpy.executors import SingleThreadedExecutor
+            self.executor = SingleThreadedExecutor(context=self.context)
+            self.executor.add_node(self.node)
+        return self.node
+
+    def collect(self, msg_type, topic, qos=10):
+        """Subscribe; returns a list that fills with (wall time, message)."""
+        box = []
+        self.probe().create_subscription(msg_type, topic,
+                                         lambda m: box.append((time.monotonic(), m)), qos)
+        return box
+
+    def spin_until(self, predicate, timeout):
+        """Spin the probe until predicate() is true or timeout [s]; returns predicate()."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if predicate():
+                return True
+            self.executor.spin_once(timeout_sec=0.05)
+        return bool(predicate())
+
+
+def _text(v):
+    if isinstance(v, bool):
+        return 'true' if v else 'false'
+    return str(v)
