@@ -1,0 +1,40 @@
+"""Build a vessel's sensors from the `sensors:` section of its parameter file. No ROS imports.
+
+    sensors:
+      imu:      {type: imu, rate: 100, position: [0, 0, 0], gyro: {...}, ...}
+      pressure: {type: pressure, full_scale: "300 psi", accuracy: 0.005}
+
+Each sensor draws from generators derived from (seed, sensor name[, channel]), so adding or
+reconfiguring one sensor never changes another's samples. Default topic / frame_id per type:
+imu imu/data imu_link; pressure pressure pressure_link; dvl dvl dvl_link; range by kind
+(altitude altitude altimeter_link, forward range sonar_link, height height height_sensor_link);
+gnss gnss/fix gnss_link; anemometer weather/apparent_wind anemometer_link.
+"""
+from .anemometer import Anemometer
+from .dvl import Dvl
+from .gnss import Gnss
+from .imu import Imu
+from .pressure import Pressure
+from .range_sensor import RangeSensor
+from ..models.base import ParameterError
+from ..units import convert_tree
+
+SENSOR_TYPES = {cls.type: cls for cls in (Imu, Pressure, Dvl, RangeSensor, Gnss, Anemometer)}
+
+
+def make_sensors(config, seed):
+    """dict name -> sensor from a `sensors` mapping (unit strings allowed) and a seed >= 0."""
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise ParameterError('seed', seed, 'an integer >= 0')
+    config = convert_tree(config or {})
+    if not isinstance(config, dict):
+        raise ParameterError('sensors', config, 'a mapping of sensor names to entries')
+    sensors = {}
+    for name, entry in config.items():
+        if not isinstance(entry, dict):
+            raise ParameterError(f'sensors.{name}', entry, 'a mapping with a type')
+        kind = entry.get('type')
+        if kind not in SENSOR_TYPES:
+            raise ParameterError(f'sensors.{name}.type', kind, 'one of ' + ', '.join(SENSOR_TYPES))
+        sensors[name] = SENSOR_TYPES[kind](str(name), entry, seed)
+    return sensors
