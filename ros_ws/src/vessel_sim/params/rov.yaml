@@ -1,0 +1,89 @@
+# Harbour inspection ROV (/work/shared/models/rov.md). Provenance tags: [read] printed in the seed,
+# [RECON] reconstructed from a garbled seed, [CHOICE] a project choice (reason given).
+# Plain numbers are SI; "<number> <unit>" strings are converted by vessel_sim/units.py.
+
+model:
+  mass_in_air: "80 kg"                # [read] weight in air 80 kg (gives W = m g)
+  # Identified inertias including added mass. [CHOICE] rov.md: 105 kg fits a surviving sway
+  # identification row [RECON]; the others are lost in the OCR.
+  inertia_surge: "105 kg"
+  inertia_sway: "130 kg"
+  inertia_heave: "140 kg"
+  inertia_yaw: "12 kg m^2"
+  # [CHOICE] not in the seed: box inertia of 80 kg over 1.0 x 0.8 x 0.5 m (5.9 and 8.3 kg m^2)
+  # plus about 35 % added inertia.
+  inertia_roll: "8 kg m^2"
+  inertia_pitch: "11 kg m^2"
+
+  # Direction-dependent drag, linear b [N s/m | N m s/rad] and quadratic c [N s^2/m^2 |
+  # N m s^2/rad^2], on the velocity relative to the water. Values [read]; which pair belongs to
+  # which direction is [RECON] (rov.md section 3). The seed's "one side"/"other side" (sway) and
+  # "one way"/"other way" (yaw) rows are assigned to starboard/port in table order [CHOICE].
+  drag_surge_forward_linear: 4.26       # u > 0
+  drag_surge_forward_quadratic: 46.07
+  drag_surge_backward_linear: 9.55      # u < 0
+  drag_surge_backward_quadratic: 62.26
+  drag_sway_starboard_linear: 5.95      # v > 0
+  drag_sway_starboard_quadratic: 514.57
+  drag_sway_port_linear: 3.59           # v < 0
+  drag_sway_port_quadratic: 327.89
+  drag_heave_down_linear: 10.70         # w > 0 (FRD z down)
+  drag_heave_down_quadratic: 219.71
+  drag_heave_up_linear: 10.55           # w < 0
+  drag_heave_up_quadratic: 63.49
+  drag_yaw_starboard_linear: 1.76       # r > 0 (bow to starboard)
+  drag_yaw_starboard_quadratic: 6.51
+  drag_yaw_port_linear: 0.76            # r < 0
+  drag_yaw_port_quadratic: 11.15
+
+  # Constant disturbance terms n_i of rov.md section 3 (tether and similar) [CHOICE] none; the
+  # current is modelled explicitly through the relative velocity.
+  disturbance_surge: "0 N"
+  disturbance_sway: "0 N"
+  disturbance_heave: "0 N"
+  disturbance_yaw: "0 N m"
+
+  # Roll/pitch: passively stable, buoyancy above gravity (rov.md section 2) [CHOICE values].
+  net_buoyancy: "4.9 N"               # B - W: 0.5 kgf positive, so a dead vehicle surfaces slowly
+  buoyancy_centre_height: "0.05 m"    # BG: righting moment B*BG = 39 N m/rad, roll period ~2.8 s
+  # Linear parts give a damping ratio of about 0.2; quadratic parts of the order of the
+  # identified yaw quadratic drag.
+  damping_roll_linear: 7.0            # N m s/rad
+  damping_roll_quadratic: 12.0        # N m s^2/rad^2
+  damping_pitch_linear: 8.0
+  damping_pitch_quadratic: 15.0
+  # Horizontal drag centre of pressure above the CG (CG kept low in an open frame): the
+  # 0.3 m/s cross current then heels the vehicle by about 3 deg.
+  drag_centre_height: "0.05 m"
+
+  # Thruster layout (rov.md section 5; signs in vessel_sim/models/thruster_geometry.py).
+  # [CHOICE] rov.md: L3 = L4 = 0.30 m, e = 45 deg. Note: the seed's voltage table (section 4) has
+  # heave/surge = 0.866 (would mean e = 60 deg) and yaw/surge = 0.185 m (L3 + L4 = 0.37 m), but
+  # sway/surge = 0.25 contradicts e = 60 deg (cos 60 = 0.5), so the table does not fix the
+  # geometry and the rov.md choice is kept.
+  arm_port: "0.30 m"                  # L3, F1 thrust line to port of the centre line
+  arm_starboard: "0.30 m"             # L4, F2 thrust line to starboard
+  inclination: "45 deg"               # e, F3/F4 axes from the horizontal, transverse plane
+  # [CHOICE] rov.md: about 100 N ahead from the 1 hp rating; astern 70 % (reverse_thrust_ratio).
+  # Momentum theory with D = 0.15 m needs 166 W ideal shaft power for 100 N; with a figure of
+  # merit ~0.5 and drive losses that is consistent with a 1 hp (746 W) motor.
+  thrust_forward_max: "100 N"
+  thrust_reverse_max: "70 N"
+  # [CHOICE] below 1 N the drive does not turn the propeller (the seed's smallest measured thrust
+  # is 0.78 N per thruster at 0.7 V).
+  thrust_dead_band: "1.0 N"
+  # Momentum-theory thrust T = 2 rho A (k1 u + k2 D W)(k1 u + k2 D W - u) [RECON in the seed]:
+  propeller_diameter: "0.15 m"        # [CHOICE]
+  induced_velocity_coefficient: 0.08  # k2 [CHOICE]: 100 N at 138 rad/s (1320 rpm) at bollard
+  advance_coefficient: 0.3            # k1 [CHOICE]: thrust falls to zero at J = u/(n D) ~ 1.26
+  reverse_thrust_ratio: 0.7           # [CHOICE] astern / ahead thrust at equal shaft speed
+  # Motor W' = k_v V - k_q W|W| (rov.md section 4). [CHOICE] k_v/k_q puts the steady thrust at
+  # 3.0 V at 34.4 N per thruster (seed's table: 68.67 N surge from two thrusters). The seed's
+  # equation makes steady thrust proportional to V, while its table rises like V^2.5, so the
+  # low-voltage rows are not reproduced (1.0 V: 11.5 N per thruster against 1.96 N).
+  motor_kv: 33.0                      # rad/s^2 per V
+  motor_kq: 0.015                     # 1/rad: open-loop time constant 1/(2 k_q W) = 0.24 s at 100 N
+  # Local speed loop (thrust demand -> voltage): small-signal time constant
+  # 1/(k_w + 2 k_q |W|) = 0.33 s near zero, 0.14 s at full thrust [CHOICE].
+  speed_loop_gain: 3.0                # 1/s
+  drive_voltage_max: 10.0             # V [CHOICE]: 100 N needs 8.7 V steady

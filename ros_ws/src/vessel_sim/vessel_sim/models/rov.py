@@ -1,0 +1,217 @@
+"""Open-frame harbour inspection ROV (rov.md): four per-axis identified DOF, passive roll/pitch,
+four thrusters with shaft dynamics. No ROS imports.
+
+Dynamics (rov.md section 3), for each controlled axis i in surge, sway, heave, yaw:
+
+    m_i a_i = -b_i(s) x_i - c_i(s) x_i|x_i| + F_i + n_i
+
+with x_i the velocity RELATIVE TO THE WATER and b, c chosen by the sign s of x_i (the open frame
+drags differently forward/backward, port/starboard, up/down, and per turning direction). m_i are
+the identified inertias including added mass. The seed's per-axis model has no Coriolis or
+cross-coupling terms and neither has this one.
+
+Current: the per-axis equations act on nu_r = nu - nu_c (nu_c = R' v_c, the current in body axes),
+as for an irrotational current in Fossen (2021, Sec. 10.3). The earth-relative body velocity in the
+state then changes by nu' = nu_r' + nu_c', nu_c' = -omega x nu_c + R' dv_c/dt. The current's own
+acceleration dv_c/dt is neglected: the environment's slow variation (amplitude A, period P)
+accelerates the water by at most 2 pi A / P (1e-3 m/s^2 for 0.05 m/s over 300 s), an inertial
+force m_i * dv_c/dt below 0.15 N, under 1 % of the drag at the current speed.
+
+Roll and pitch (not identified in the seed; [CHOICE] parameters documented in params/rov.yaml):
+centre of buoyancy a height BG above the centre of gravity (the origin), restoring moments
+K = -B BG cos(theta) sin(phi), M = -B BG sin(theta); linear + quadratic damping; the horizontal
+drag acts at a centre of pressure `drag_centre_height` above the CG, so the current and the
+vehicle's motion tilt it slightly (something for the inclinometer to measure). Weight and
+buoyancy also give the usual tilt-dependent force components (Fossen's g(eta)).
+
+Thrusters (rov.md section 4), state = shaft speed Omega_j [rad/s]:
+- the demand on `cmd/thrusters` is thrust [N]; a dead band zeroes |demand| < `thrust_dead_band`,
+  the demand is limited to [-thrust_reverse_max, thrust_forward_max] (flagged as saturated);
+- a local speed loop turns it into a drive voltage: Omega_d = sign(T) sqrt(|T| / K_T) (bollard
+  inversion), V = clip((k_q Omega_d|Omega_d| + k_w (Omega_d - Omega)) / k_v, +-V_max);
+- the seed's motor: Omega' = k_v V - k_q Omega|Omega|;
+- thrust by momentum theory (seed's T = 2 rho A (k1 u + k2 D Omega)(k1 u + k2 D Omega - u)
+  expanded), keeping the Omega^2 and u*Omega terms: T = K_T Omega|Omega| + K_a u_a |Omega| with
+  K_T = 2 rho A k2^2 D^2, K_a = 2 rho A k2 (2 k1 - 1) D, u_a the water speed along the
+  thruster axis.
+  The u_a^2 term (a stopped propeller's own drag) is left out: the identified frame drag already
+  contains it. Astern (Omega < 0) the thrust is multiplied by `reverse_thrust_ratio`.
+"""
+import math
+
+import numpy as np
+
+from .base import CommandField, ParameterError, VesselModel, euler_rate_matrix, \
+    rotation_ned_from_body
+from .thruster_geometry import THRUSTER_NAMES, configuration_matrix, thruster_axes
+
+# Drag keys: (axis, name of the positive-velocity direction, name of the negative one)
+_DRAG_AXES = (('surge', 'forward', 'backward'), ('sway', 'starboard', 'port'),
+              ('heave', 'down', 'up'), ('yaw', 'starboard', 'port'))
+
+
+class RovModel(VesselModel):
+    name = 'rov'
+    default_dt = 0.01
+    # Demands beyond the thrust limits are legal (the model saturates them and reports it); the
+    # command range only rejects absurd values.
+    command_fields = {'thrusters': CommandField(size=4, low=-1000.0, high=1000.0, default=0.0)}
+    extra_state_names = ('shaft_speed_1', 'shaft_speed_2', 'shaft_speed_3', 'shaft_speed_4')
+
+    def __init__(self, params):
+        super().__init__(params)
+        p = self.param
+        self.mass_in_air = p('mass_in_air', 0.0, low_open=True)
+        self.inertia = np.array([p(f'inertia_{a}', 0.0, low_open=True)
+                                 for a in ('surge', 'sway', 'heave', 'roll', 'pitch', 'yaw')])
+        # drag[i] = (b_pos, c_pos, b_neg, c_neg) for surge, sway, heave, yaw
+        self.drag = tuple(
+            (p(f'drag_{a}_{pos}_linear', 0.0), p(f'drag_{a}_{pos}_quadratic', 0.0),
+             p(f'drag_{a}_{neg}_linear', 0.0), p(f'drag_{a}_{neg}_quadratic', 0.0))
+            for a, pos, neg in _DRAG_AXES)
+        self.damping_roll = (p('damping_roll_linear', 0.0), p('damping_roll_quadratic', 0.0))
+        self.damping_pitch = (p('damping_pitch_linear', 0.0), p('damping_pitch_quadratic', 0.0))
+        self.net_buoyancy = p('net_buoyancy', -100.0, 100.0)       # B - W [N]
+        self.bg = p('buoyancy_centre_height', 0.0, 1.0, low_open=True)
+        self.drag_centre_height = p('drag_centre_height', -1.0, 1.0)
+        self.disturbance = np.array([p(f'disturbance_{a}', -1000.0, 1000.0)
+                                     for a in ('surge', 'sway', 'heave', 'yaw')])
+        # thrusters
+        self.arm_port = p('arm_port', 0.0, 5.0, low_open=True)
+        self.arm_starboard = p('arm_starboard', 0.0, 5.0, low_open=True)
+        self.inclination = p('inclination', 0.0, math.pi / 2.0, low_open=True)
+        if self.inclination >= math.pi / 2.0:   # horizontal inclined thrusters give no heave
+            raise ParameterError('inclination', self.inclination, '(0, pi/2) rad')
+        self.thrust_forward_max = p('thrust_forward_max', 0.0, low_open=True)
+        self.thrust_reverse_max = p('thrust_reverse_max', 0.0, low_open=True)
+        self.thrust_dead_band = p('thrust_dead_band', 0.0, self.thrust_forward_max)
+        diameter = p('propeller_diameter', 0.0, 2.0, low_open=True)
+        k1 = p('advance_coefficient', 0.0, 1.0)
+        k2 = p('induced_velocity_coefficient', 0.0, low_open=True)
+        self.reverse_thrust_ratio = p('reverse_thrust_ratio', 0.0, 1.0, low_open=True)
+        self.motor_kv = p('motor_kv', 0.0, low_open=True)
+        self.motor_kq = p('motor_kq', 0.0, low_open=True)
+        self.speed_loop_gain = p('speed_loop_gain', 0.0)
+        self.drive_voltage_max = p('drive_voltage_max', 0.0, low_open=True)
+
+        area = math.pi * diameter ** 2 / 4.0
+        self._kt_per_rho = 2.0 * area * (k2 * diameter) ** 2        # K_T / rho
+        self._ka_per_rho = 2.0 * area * k2 * (2.0 * k1 - 1.0) * diameter
+        self.configuration = configuration_matrix(self.arm_port, self.arm_starboard,
+                                                  self.inclination)
+        self.thrust_min = np.full(4, -self.thrust_reverse_max)
+        self.thrust_max = np.full(4, self.thrust_forward_max)
+        self.thruster_names = list(THRUSTER_NAMES)
+        # u_a = advance @ [u_r, v_r, w_r, r]: axis . v_r plus the yaw-rate term of F1/F2
+        # (omega x r_j with r_j = (0, -+L, 0)); the inclined thrusters sit at x = 0 with axes
+        # through the roll axis, so rotation adds nothing along their axes.
+        yaw_arm = np.array([[self.arm_port], [-self.arm_starboard], [0.0], [0.0]])
+        self._advance = np.hstack([thruster_axes(self.inclination), yaw_arm])
+        self._weight = self.mass_in_air * 9.80665
+        self._last_t, self._last_env = 0.0, None
+        self._demand_key, self._demand = None, None
+
+    # ---- thrusters --------------------------------------------------------------------------
+    def limited_demand(self, demand):
+        """Thrust demand after the dead band and the thrust limits [N]."""
+        d = np.where(np.abs(demand) < self.thrust_dead_band, 0.0, demand)
+        return np.clip(d, self.thrust_min, self.thrust_max)
+
+    def thrust_coefficient(self, rho):
+        """Bollard thrust coefficient K_T [N/(rad/s)^2] ahead; astern times reverse_thrust_ratio."""
+        return self._kt_per_rho * rho
+
+    def thrusts(self, omega, water_velocity_body, r, rho):
+        """Produced thrusts [N] from shaft speeds and the water velocity at the vehicle."""
+        ua = self._advance @ np.array([water_velocity_body[0], water_velocity_body[1],
+                                       water_velocity_body[2], r])
+        aw = np.abs(omega)
+        thrust = rho * (self._kt_per_rho * omega * aw + self._ka_per_rho * ua * aw)
+        return np.where(omega < 0.0, self.reverse_thrust_ratio * thrust, thrust)
+
+    def _speed_demand(self, demand, rho):
+        """Shaft speed demand and its feed-forward voltage term k_q W_d|W_d| (bollard inversion).
+        Cached: the command is held over a step, so the four RK4 stages share it."""
+        key = (demand.tobytes(), rho)
+        if key != self._demand_key:
+            d = self.limited_demand(demand)
+            kt = self._kt_per_rho * rho * np.where(d < 0.0, self.reverse_thrust_ratio, 1.0)
+            omega_d = np.sign(d) * np.sqrt(np.abs(d) / kt)
+            self._demand_key = key
+            self._demand = (omega_d, self.motor_kq * omega_d * np.abs(omega_d))
+        return self._demand
+
+    def _shaft_acceleration(self, omega, demand, rho):
+        omega_d, feed_forward = self._speed_demand(np.asarray(demand, dtype=float), rho)
+        kv = self.motor_kv
+        volts = (feed_forward + self.speed_loop_gain * (omega_d - omega)) / kv
+        volts = np.minimum(np.maximum(volts, -self.drive_voltage_max), self.drive_voltage_max)
+        return kv * volts - self.motor_kq * omega * np.abs(omega)
+
+    # ---- dynamics ---------------------------------------------------------------------------
+    def derivatives(self, t, x, cmd, env):
+        self._last_t, self._last_env = t, env
+        eta, nu, omega = x[0:6], x[6:12], x[12:16]
+        phi, theta, psi = eta[3], eta[4], eta[5]
+        R = rotation_ned_from_body(phi, theta, psi)
+        nu_c = R.T @ env.current_ned(t, eta[0:3])
+        ur, vr, wr = nu[0] - nu_c[0], nu[1] - nu_c[1], nu[2] - nu_c[2]
+        p, q, r = nu[3], nu[4], nu[5]
+
+        rho = env.water_density
+        tau = self.configuration @ self.thrusts(omega, (ur, vr, wr), r, rho)
+
+        (bu, cu, bub, cub), (bv, cv, bvb, cvb), (bw, cw, bwb, cwb), (br, cr, brb, crb) = self.drag
+        x_drag = -(bu * ur + cu * ur * ur) if ur >= 0.0 else -(bub * ur - cub * ur * ur)
+        y_drag = -(bv * vr + cv * vr * vr) if vr >= 0.0 else -(bvb * vr - cvb * vr * vr)
+        z_drag = -(bw * wr + cw * wr * wr) if wr >= 0.0 else -(bwb * wr - cwb * wr * wr)
+        n_drag = -(br * r + cr * r * r) if r >= 0.0 else -(brb * r - crb * r * r)
+
+        sphi, cphi = math.sin(phi), math.cos(phi)
+        sth, cth = math.sin(theta), math.cos(theta)
+        nb = self.net_buoyancy                              # B - W
+        righting = self.bg * (self._weight + nb)            # B * BG
+        h = self.drag_centre_height
+        m_u, m_v, m_w, i_p, i_q, i_r = self.inertia
+        n = self.disturbance
+        bp, cp = self.damping_roll
+        bq, cq = self.damping_pitch
+
+        ur_dot = (x_drag + nb * sth + tau[0] + n[0]) / m_u
+        vr_dot = (y_drag - nb * cth * sphi + tau[1] + n[1]) / m_v
+        wr_dot = (z_drag - nb * cth * cphi + tau[2] + n[2]) / m_w
+        p_dot = (-bp * p - cp * p * abs(p) - righting * cth * sphi + h * y_drag) / i_p
+        q_dot = (-bq * q - cq * q * abs(q) - righting * sth - h * x_drag) / i_q
+        r_dot = (n_drag + tau[3] + n[3]) / i_r
+
+        xdot = np.empty(16)
+        xdot[0:3] = R @ nu[0:3]
+        xdot[3:6] = euler_rate_matrix(phi, theta) @ nu[3:6]
+        # nu' = nu_r' - omega x nu_c (body components of a steady current turn with the vehicle)
+        xdot[6] = ur_dot - (q * nu_c[2] - r * nu_c[1])
+        xdot[7] = vr_dot - (r * nu_c[0] - p * nu_c[2])
+        xdot[8] = wr_dot - (p * nu_c[1] - q * nu_c[0])
+        xdot[9], xdot[10], xdot[11] = p_dot, q_dot, r_dot
+        xdot[12:16] = self._shaft_acceleration(omega, cmd['thrusters'], rho)
+        return xdot
+
+    # ---- outputs ----------------------------------------------------------------------------
+    def actuator_state(self, x, cmd):
+        """Thrusts produced at state x; the water velocity uses the environment and time of the
+        latest derivatives call (the plant integrates before it publishes)."""
+        omega = x[12:16]
+        demand = np.asarray(cmd['thrusters'], dtype=float)
+        env = self._last_env
+        if env is None:
+            water, rho = x[6:9], 1025.0
+        else:
+            R = rotation_ned_from_body(*x[3:6])
+            water, rho = x[6:9] - R.T @ env.current_ned(self._last_t, x[0:3]), env.water_density
+        thrust = self.thrusts(omega, water, x[11], rho)
+        saturated = (demand > self.thrust_max) | (demand < self.thrust_min)
+        return {
+            'thruster_names': list(self.thruster_names),
+            'thruster_thrust': [float(f) for f in thrust],
+            'thruster_shaft_speed': [float(w) for w in omega],
+            'thruster_saturated': [bool(s) for s in saturated],
+        }
