@@ -1,0 +1,200 @@
+"""PC(H)-1 High Point foilborne at constant speed (Nagara 1974, NPS thesis; DSL listing). No ROS.
+
+Source and every choice: /work/shared/models/hydrofoil.md (sections 3 and 4) and the comments of
+params/hydrofoil.yaml. In short:
+- Canard: forward foil C on one strut; aft foil = mid section M plus outboard panels P and S, the
+  struts at P and S. Lift and drag per panel, F = q A C with q = rho u_r^2 / 2 (the listing's
+  q = rho U^2 / 2 in calm water; u_r adds the wave's surge velocity), CL = CLa alpha + CLd delta
+  + CL0, CD = CD0 + CDd delta, the flap deflection delta limited to +-flap_limit on lift and drag.
+- alpha_i = fixed incidence + atan(w_r / u_r) with the local relative velocity v + w x r - v_wave
+  (the listing's alpha = w_i/U + incidence to first order); body axes as the listing,
+  FX = -FD + alpha FL, FZ = -FD alpha - FL (2-38..2-43 with the incidence in alpha).
+- Struts: side force q (-2.15 beta) (chord SE), drag q cd chord SE (stand-in), applied at 40 % of
+  the wetted length above the foil; submergence SE clamped at zero.
+- A foil panel whose centre is above the local water surface (SE <= 0) gives no lift and no drag:
+  reported by `events()` as broaching.
+- Dynamics of the listing: u' = 0 (constant speed), v' = Y/m - r u, w' = Z/m + q u, p' = L/Ixx,
+  q' = M/Iyy, r' = N/Izz; moments are the full sum of r_i x F_i (the listing's sums plus the
+  yaw moment of differential drag, which the listing omits); gravity resolved exactly.
+- Optional first-order flap servos (`flap_time_constant` > 0); the thesis has none (surface =
+  command), which is the default.
+"""
+import numpy as np
+
+from .base import CommandField, Truth, VesselModel, first_order_rate_limited, \
+    kinematics, rotation_ned_from_body
+
+FLAPS = ('flap_forward', 'flap_aft_mid', 'flap_aft_port', 'flap_aft_starboard')
+FOILS = ('forward', 'aft_mid', 'aft_port', 'aft_starboard')     # same order as FLAPS
+STRUTS = ('forward', 'aft_port', 'aft_starboard')
+WARN = 1   # diagnostic_msgs/DiagnosticStatus.WARN
+
+
+class HydrofoilModel(VesselModel):
+    name = 'hydrofoil'
+    default_dt = 0.025      # the thesis's RK4 step (DELT)
+
+    def __init__(self, params):
+        super().__init__(params)
+        p = self.param
+        self.mass = p('mass', 0.0, low_open=True)
+        self.inertia = np.array([p('inertia_xx', 0.0, low_open=True),
+                                 p('inertia_yy', 0.0, low_open=True),
+                                 p('inertia_zz', 0.0, low_open=True)])
+        self.speed = p('speed', 0.0, low_open=True)
+        self.thrust = p('thrust', 0.0)
+        self.thrust_point = np.array([p('thrust_x'), 0.0, p('thrust_z')])
+        self.flap_limit = p('flap_limit', 0.0, np.radians(30.0), low_open=True)
+        self.flap_time_constant = p('flap_time_constant', 0.0, 10.0)
+        self.flap_rate_limit = p('flap_rate_limit', 0.0, low_open=True) \
+            if self.flap_time_constant > 0.0 else np.inf
+        ax, az, ay = p('aft_x'), p('aft_z', 0.0, low_open=True), p('aft_outboard_y', 0.0)
+        fx, fz = p('forward_x', 0.0, low_open=True), p('forward_z', 0.0, low_open=True)
+        # foil panels C, M, P, S: position (body FRD), area, CLa, CLd, CL0, CD0, CDd, incidence
+        self.foil_points = np.array([[fx, 0.0, fz], [ax, 0.0, az], [ax, -ay, az], [ax, ay, az]])
+        self.foil_area = np.array([p('forward_area', 0.0, low_open=True),
+                                   p('aft_mid_area', 0.0, low_open=True),
+                                   p('aft_outboard_area', 0.0, low_open=True),
+                                   p('aft_outboard_area', 0.0, low_open=True)])
+        self.cl_alpha = np.array([p('forward_cl_alpha'), p('aft_mid_cl_alpha'),
+                                  p('aft_outboard_cl_alpha'), p('aft_outboard_cl_alpha')])
+        self.cl_delta = np.array([p('forward_cl_delta'), p('aft_mid_cl_delta'),
+                                  p('aft_outboard_cl_delta'), p('aft_outboard_cl_delta')])
+        self.cl0 = np.array([p('forward_cl0'), 0.0, 0.0, 0.0])
+        self.cd0 = np.array([p('forward_cd0', 0.0), p('aft_cd0', 0.0), p('aft_cd0', 0.0),
+                             p('aft_cd0', 0.0)])
+        self.cd_delta = np.array([p('forward_cd_delta'), p('aft_cd_delta'), p('aft_cd_delta'),
+                                  p('aft_cd_delta')])
+        self.incidence = np.array([p('forward_incidence', -0.2, 0.2)]
+                                  + [p('aft_incidence', -0.2, 0.2)] * 3)
+        # struts C, P, S: lower end at the foil depth
+        sy = p('aft_strut_y', 0.0)
+        self.strut_points = np.array([[fx, 0.0, fz], [ax, -sy, az], [ax, sy, az]])
+        self.strut_chord = p('strut_chord', 0.0, low_open=True)
+        self.strut_side_slope = p('strut_side_slope')
+        self.strut_cd = p('strut_drag_coefficient', 0.0)
+        self.strut_force_point = p('strut_force_point', 0.0, 1.0)
+        self.sensor_point = np.array([p('height_sensor_x'), 0.0, p('height_sensor_z')])
+        # every point whose local water is needed: 4 foils, 2 aft struts (the forward strut
+        # shares the forward foil's point), the height sensor
+        self._points = np.vstack([self.foil_points, self.strut_points[1:], self.sensor_point])
+        self.command_fields = {f: CommandField(1, -self.flap_limit, self.flap_limit)
+                               for f in FLAPS}
+        self.extra_state_names = FLAPS if self.flap_time_constant > 0.0 else ()
+
+    # ---- state ------------------------------------------------------------------------------
+    def initial_state(self, initial=None):
+        """Defaults to the constant speed U; flap states (with servos) start at zero."""
+        initial = dict(initial or {})
+        initial.setdefault('u', self.speed)
+        return super().initial_state(initial)
+
+    def flap_angles(self, x, cmd):
+        """Flap deflections [rad] in FOILS order, limited to +-flap_limit."""
+        if self.extra_state_names:
+            flaps = x[12:16]
+        else:
+            flaps = np.array([float(cmd[f][0]) for f in FLAPS])
+        return np.clip(flaps, -self.flap_limit, self.flap_limit)
+
+    # ---- water at the craft -----------------------------------------------------------------
+    def water(self, t, x, env):
+        """NED positions of the points, their depth below the calm surface, the local wave
+        elevation (up) and the wave particle velocity in body axes."""
+        R = rotation_ned_from_body(*x[3:6])
+        ned = x[0:3] + self._points @ R.T
+        if env.waves is None:
+            return ned, np.zeros(len(ned)), np.zeros((len(ned), 3))
+        eta, vel = env.waves.sample(t, ned[:, 0], ned[:, 1], ned[:, 2])
+        return ned, eta, vel @ R        # rows: R.T @ v_ned
+
+    def submergence(self, t, x, env):
+        """Depth below the local water surface of the foil centres and strut feet [m]
+        (FOILS order, then the aft struts), and the height sensor's height above it."""
+        ned, eta, _ = self.water(t, x, env)
+        depth = ned[:, 2] + eta
+        return depth[:-1], -depth[-1]
+
+    # ---- dynamics ---------------------------------------------------------------------------
+    def forces(self, t, x, cmd, env):
+        """Body force and moment about the CG (FRD, SI) and the foil submergences."""
+        nu = x[6:12]
+        v, w = nu[0:3], nu[3:6]
+        ned, eta, wave = self.water(t, x, env)
+        depth = ned[:, 2] + eta
+        rho = env.water_density
+        flaps = self.flap_angles(x, cmd)
+
+        # foils
+        rel = v + np.cross(w, self.foil_points) - wave[0:4]
+        u_r = v[0] - wave[0:4, 0]          # the listing's u_i = U: no q and r arm terms
+        alpha = self.incidence + np.arctan2(rel[:, 2], u_r)
+        wet = depth[0:4] > 0.0
+        q_dyn = 0.5 * rho * u_r ** 2 * self.foil_area * wet
+        lift = q_dyn * (self.cl_alpha * alpha + self.cl_delta * flaps + self.cl0)
+        drag = q_dyn * (self.cd0 + self.cd_delta * flaps)
+        f_foil = np.stack([-drag + alpha * lift, np.zeros(4), -drag * alpha - lift], axis=1)
+
+        # struts (forward strut at the forward foil's point)
+        strut_wave = wave[[0, 4, 5]]
+        se = np.maximum(depth[[0, 4, 5]], 0.0)
+        rel_s = v + np.cross(w, self.strut_points) - strut_wave
+        u_s = v[0] - strut_wave[:, 0]
+        beta = np.arctan2(rel_s[:, 1], u_s)
+        q_s = 0.5 * rho * u_s ** 2 * self.strut_chord * se
+        side = q_s * self.strut_side_slope * beta
+        s_drag = q_s * self.strut_cd
+        f_strut = np.stack([-s_drag - beta * side, -beta * s_drag + side, np.zeros(3)], axis=1)
+        strut_at = self.strut_points.copy()
+        strut_at[:, 2] -= self.strut_force_point * se
+
+        thrust = np.array([self.thrust, 0.0, 0.0])
+        R = rotation_ned_from_body(*x[3:6])
+        gravity = self.mass * env.gravity * R[2, :]      # R.T @ (0, 0, g)
+        force = f_foil.sum(axis=0) + f_strut.sum(axis=0) + thrust + gravity
+        moment = np.cross(self.foil_points, f_foil).sum(axis=0) \
+            + np.cross(strut_at, f_strut).sum(axis=0) + np.cross(self.thrust_point, thrust)
+        return force, moment, depth[0:4], lift
+
+    def derivatives(self, t, x, cmd, env):
+        nu = x[6:12]
+        force, moment, _, _ = self.forces(t, x, cmd, env)
+        u, p, q, r = nu[0], nu[3], nu[4], nu[5]
+        xdot = np.zeros_like(x)
+        xdot[0:6] = kinematics(x[0:6], nu)
+        # the listing's rigid-body equations (constant speed, no gyroscopic or Ixz terms)
+        xdot[7] = force[1] / self.mass - r * u
+        xdot[8] = force[2] / self.mass + q * u
+        xdot[9:12] = moment / self.inertia
+        if self.extra_state_names:
+            demand = np.clip([float(cmd[f][0]) for f in FLAPS], -self.flap_limit, self.flap_limit)
+            xdot[12:16] = first_order_rate_limited(x[12:16], demand, self.flap_time_constant,
+                                                   self.flap_rate_limit)
+        return xdot
+
+    # ---- outputs ----------------------------------------------------------------------------
+    def truth(self, t, x, cmd, env):
+        base = super().truth(t, x, cmd, env)
+        foils, sensor_height = self.submergence(t, x, env)
+        wave_cg = 0.0 if env.waves is None else float(env.waves.elevation(t, x[0], x[1]))
+        extra = {'height_above_surface': sensor_height, 'foil_submergence': foils[0:4],
+                 'wave_elevation_cg': wave_cg}
+        return Truth(t=base.t, position=base.position, euler=base.euler, velocity=base.velocity,
+                     angular_velocity=base.angular_velocity,
+                     specific_force=base.specific_force, water_velocity=base.water_velocity,
+                     extra=extra)
+
+    def actuator_state(self, x, cmd):
+        f = self.flap_angles(x, cmd)
+        return {'flaps': {'forward': f[0], 'aft_mid': f[1], 'aft_port': f[2],
+                          'aft_starboard': f[3]}}
+
+    def events(self, t, x, env):
+        """Broaching: a foil panel centre above the local water surface (it then has no lift)."""
+        foils, _ = self.submergence(t, x, env)
+        out = [FOILS[i] for i in range(4) if foils[i] <= 0.0]
+        if not out:
+            return []
+        detail = ', '.join(f'{n} {foils[FOILS.index(n)]:.2f} m' for n in out)
+        return [(WARN, 'broaching', f'foil out of the water, no lift: {detail}')]
+

@@ -1,0 +1,66 @@
+"""Pure-Python closed loop of the hydrofoil plant and the foil-height law (no ROS), for tests.
+
+Sensors are ideal here unless `sensors` is given (the vessel_sim.sensors library): the law sees
+the height above the local surface, the attitude, the rates and the specific force at the CG.
+"""
+import numpy as np
+
+from vessel_control.laws.foil_height import FoilHeightLaw
+from vessel_sim.config import load_vessel_config
+from vessel_sim.environment.world import Environment
+from vessel_sim.models.base import rk4_step
+from vessel_sim.models.hydrofoil import FLAPS, HydrofoilModel
+
+FT = 0.3048
+
+
+def build(model_overrides=None, environment=None, seed=1):
+    cfg = load_vessel_config('hydrofoil')
+    params = dict(cfg['model'], **(model_overrides or {}))
+    env_cfg = dict(cfg['environment'], **(environment or {}))
+    return HydrofoilModel(params), Environment(env_cfg, seed=seed), cfg
+
+
+def run(mode, duration, initial=None, setpoint=(11.5 * FT, 0.0, 0.0), environment=None,
+        seed=1, dt=0.025, law_gains=None, model_overrides=None, forward_only=False,
+        aft_only_gain=None):
+    """Returns dict of arrays: t, height_cg (above calm water), pitch, roll, flaps (n x 4),
+    accel_up (CG vertical acceleration), accel_bow, submergence (n x 4), sensor."""
+    model, env, cfg = build(model_overrides, environment, seed)
+    init = dict(cfg['initial'], **(initial or {}))
+    x = model.initial_state(init)
+    law = FoilHeightLaw(mode, dt=dt, gravity=env.gravity, **(law_gains or {}))
+    cmd = model.default_command()
+    out = {k: [] for k in ('t', 'height_cg', 'pitch', 'roll', 'flaps', 'accel_up', 'accel_bow',
+                           'submergence', 'sensor', 'events')}
+    n = int(round(duration / dt))
+    bow_arm = model.sensor_point[0]
+    for k in range(n + 1):
+        t = k * dt
+        tr = model.truth(t, x, cmd, env)
+        h_s = tr.extra['height_above_surface']
+        flaps = law.step(h_s, tr.euler[0], tr.euler[1], tr.angular_velocity, tr.specific_force,
+                         setpoint)
+        if forward_only:          # S7: aft flaps fixed, forward flap 5 deg/ft on the sensor
+            flaps = np.array([flaps[0], 0.0, 0.0, 0.0])
+        if aft_only_gain is not None:   # S8/S9: forward fixed, aft mid = K (h_ref - h_S) deg/ft
+            d_a = aft_only_gain * np.pi / 180 / FT * (setpoint[0] - h_s)
+            flaps = np.array([0.0, np.clip(d_a, -law.flap_limit, law.flap_limit), 0.0, 0.0])
+        for f, v in zip(FLAPS, flaps):
+            cmd[f][0] = v
+        xd = model.derivatives(t, x, cmd, env)
+        acc = tr.specific_force
+        R3 = np.array([-np.sin(x[4]), np.cos(x[4]) * np.sin(x[3]), np.cos(x[4]) * np.cos(x[3])])
+        a_up = -(R3 @ acc + env.gravity)
+        out['t'].append(t)
+        out['height_cg'].append(-x[2])
+        out['pitch'].append(x[4])
+        out['roll'].append(x[3])
+        out['flaps'].append(np.array(flaps))
+        out['accel_up'].append(a_up)
+        out['accel_bow'].append(a_up + bow_arm * xd[10])
+        out['submergence'].append(tr.extra['foil_submergence'])
+        out['sensor'].append(h_s)
+        out['events'].append(len(model.events(t, x, env)))
+        x = rk4_step(model, t, x, cmd, env, dt)
+    return {k: np.array(v) for k, v in out.items()}
