@@ -1,0 +1,194 @@
+"""rosbag2 bag directory writer over the `mcap` library (no ROS): the recorder node feeds it
+serialized CDR messages and their log times.
+
+Layout: `<dir>/<dirname>_<i>.mcap` (one file, or several when split) and `<dir>/metadata.yaml`,
+written on close. Each MCAP file: profile `ros2`, one `ros2msg` schema per type with its
+dependencies, channels with `cdr` encoding and metadata `offered_qos_profiles` (v9 YAML) and
+`topic_type_hash`, chunks with message indexes, the `rosbag2` metadata record, statistics.
+
+Chunk policy (crash safety): a chunk is closed, written and flushed to the OS as soon as a message
+arrives whose log time is `chunk_period` (<= 1 s of sim time) past the chunk's first message, or
+when it reaches `chunk_size` bytes. A `kill -9` therefore loses only the open chunk. Messages in a
+chunk are written sorted by log time, so even a reader without the indexes reads them in order.
+Publish time = log time: no wall clock enters the file, two identical runs give identical payloads.
+"""
+import os
+
+from mcap.writer import CompressionType, Writer
+
+from . import metadata as bagmeta
+from .msgdefs import full_definition, type_hash
+from .qos import profiles_yaml
+
+LIBRARY = 'vessel_sim recorder (mcap-python)'
+COMPRESSION = {'zstd': CompressionType.ZSTD, 'lz4': CompressionType.LZ4,
+               'none': CompressionType.NONE}
+NEVER = 2 ** 62   # chunk size given to the mcap Writer: this module decides when chunks close
+
+
+class BagError(RuntimeError):
+    """A bag cannot be written (unwritable directory, full disk...): one line for the user."""
+
+
+def _oserror(action, path, err):
+    return BagError(f'cannot {action} {path}: {err.strerror or err}')
+
+
+class _File:
+    """One MCAP file of the bag, with its open chunk."""
+
+    def __init__(self, path, compression):
+        self.path = path
+        self.stats = bagmeta.FileStats(path)
+        self.counts = {}
+        self.stream = open(path, 'wb')
+        self.writer = Writer(self.stream, chunk_size=NEVER, compression=compression)
+        self.writer.start(profile='ros2', library=LIBRARY)
+        self.schemas = {}
+        self.channels = {}
+        self.chunk = []            # (log time, arrival index, channel id, data)
+        self.chunk_bytes = 0
+        self.chunk_start = None
+
+    def add_topic(self, topic):
+        schema = self.schemas.get(topic['type'])
+        if schema is None:
+            schema = self.writer.register_schema(
+                name=topic['type'], encoding='ros2msg',
+                data=topic['definition'].encode('utf-8'))
+            self.schemas[topic['type']] = schema
+        self.channels[topic['name']] = self.writer.register_channel(
+            topic=topic['name'], message_encoding='cdr', schema_id=schema,
+            metadata={'offered_qos_profiles': profiles_yaml(topic['qos']),
+                      'topic_type_hash': topic['hash']})
+
+    def add(self, name, t_ns, data):
+        if self.chunk_start is None:
+            self.chunk_start = t_ns
+        self.chunk.append((t_ns, len(self.chunk), self.channels[name], data))
+        self.chunk_bytes += len(data) + 31      # + MCAP message record overhead
+        self.stats.add(t_ns)
+        self.counts[name] = self.counts.get(name, 0) + 1
+
+    def flush_chunk(self):
+        if not self.chunk:
+            return
+        for t_ns, _, channel, data in sorted(self.chunk, key=lambda m: (m[0], m[1])):
+            self.writer.add_message(channel_id=channel, log_time=t_ns, data=data,
+                                    publish_time=t_ns, sequence=0)
+        self.chunk, self.chunk_bytes, self.chunk_start = [], 0, None
+        self.writer.flush()
+
+    def size(self):
+        return self.stream.tell()
+
+    def finish(self, topics):
+        self.flush_chunk()
+        meta = bagmeta.bag_metadata(topics, self.counts, [self.stats])
+        self.writer.add_metadata('rosbag2', {'serialized_metadata': bagmeta.dump(meta)})
+        self.writer.finish()
+        self.stream.close()
+
+
+class BagWriter:
+    """Write a rosbag2 MCAP bag directory. All errors are raised as BagError (one line)."""
+
+    def __init__(self, bag_dir, compression='zstd', chunk_size=1 << 20, chunk_period=1.0,
+                 split_size=0, split_duration=0.0):
+        if compression not in COMPRESSION:
+            raise ValueError(f'compression must be one of {", ".join(COMPRESSION)}')
+        if not 0.0 < chunk_period <= 1.0:
+            raise ValueError('chunk_period must be in (0, 1] s of sim time')
+        self.dir = os.path.abspath(bag_dir)
+        self.name = os.path.basename(self.dir.rstrip('/'))
+        self.compression = COMPRESSION[compression]
+        self.chunk_size = int(chunk_size)
+        self.chunk_period_ns = int(chunk_period * 1e9)
+        self.split_size = int(split_size)
+        self.split_duration_ns = int(split_duration * 1e9)
+        self.topics = []              # dicts: name, type, qos, hash, definition
+        self.by_name = {}
+        self.files = []
+        self.closed = False
+        self._make_dir()
+        self._open_file()
+
+    def _make_dir(self):
+        try:
+            if os.path.isdir(self.dir) and os.listdir(self.dir):
+                raise BagError(f'output directory {self.dir} exists and is not empty')
+            os.makedirs(self.dir, exist_ok=True)
+        except OSError as err:
+            raise _oserror('create bag directory', self.dir, err) from None
+
+    def _open_file(self):
+        path = os.path.join(self.dir, f'{self.name}_{len(self.files)}.mcap')
+        try:
+            f = _File(path, self.compression)
+            for topic in self.topics:
+                f.add_topic(topic)
+        except OSError as err:
+            raise _oserror('write', path, err) from None
+        self.files.append(f)
+
+    @property
+    def current(self):
+        return self.files[-1]
+
+    def add_topic(self, name, type_name, qos_profiles=()):
+        """Register a topic (type 'pkg/msg/Type'); its schema comes from the installed .msg."""
+        if name in self.by_name:
+            return
+        topic = {'name': name, 'type': type_name, 'qos': list(qos_profiles),
+                 'hash': type_hash(type_name), 'definition': full_definition(type_name)}
+        self.topics.append(topic)
+        self.by_name[name] = topic
+        try:
+            self.current.add_topic(topic)
+        except OSError as err:
+            raise _oserror('write', self.current.path, err) from None
+
+    def write(self, name, t_ns, data):
+        f = self.current
+        try:
+            if f.chunk and (t_ns >= f.chunk_start + self.chunk_period_ns
+                            or f.chunk_bytes >= self.chunk_size):
+                f.flush_chunk()
+                if self._split_due(f, t_ns):
+                    f.finish(self.topics)
+                    self._open_file()
+                    f = self.current
+            f.add(name, t_ns, data)
+        except OSError as err:
+            raise _oserror('write', f.path, err) from None
+
+    def _split_due(self, f, t_ns):
+        if self.split_size and f.size() >= self.split_size:
+            return True
+        return bool(self.split_duration_ns and f.stats.start is not None
+                    and t_ns - f.stats.start >= self.split_duration_ns)
+
+    def flush(self):
+        """Close the open chunk now (e.g. when the recorder is idle)."""
+        try:
+            self.current.flush_chunk()
+        except OSError as err:
+            raise _oserror('write', self.current.path, err) from None
+
+    def close(self):
+        """Finish the last file and write metadata.yaml; returns the bag directory."""
+        if self.closed:
+            return self.dir
+        self.closed = True
+        f = self.current
+        try:
+            f.finish(self.topics)
+            counts = {}
+            for each in self.files:
+                for name, n in each.counts.items():
+                    counts[name] = counts.get(name, 0) + n
+            meta = bagmeta.bag_metadata(self.topics, counts, [x.stats for x in self.files])
+            bagmeta.write_metadata_yaml(self.dir, meta)
+        except OSError as err:
+            raise _oserror('finish', f.path, err) from None
+        return self.dir

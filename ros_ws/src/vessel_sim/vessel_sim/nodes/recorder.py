@@ -1,0 +1,215 @@
+"""Recorder node: every (or the selected) topic of the graph into a rosbag2 MCAP bag directory.
+
+    ros2 run vessel_sim recorder --ros-args -p output:=runs/x/bag [-p topics:="[/rov/odom]"]
+        [-p regex:='^/rov/'] [-p types:="['/rov/odom=nav_msgs/msg/Odometry']"]
+        [-p max_bag_size:=0] [-p max_bag_duration:=0.0] [-p compression:=zstd]
+
+Subscriptions are generic and raw (serialized CDR goes straight to the file, nothing decoded).
+Topics are discovered by polling the graph (`discovery_period`, wall time); `types` subscribes
+listed topics at once, before any publisher exists, so a lockstep run loses nothing at start-up.
+The subscription QoS follows the publishers (reliable only if all are, transient-local only if
+all are), as rosbag2 does; their offered profiles go into the bag.
+Log time = simulation time: the header stamp for types starting with a std_msgs/Header (read
+from the CDR bytes), the Clock value for /clock, else the latest /clock received (0 before it).
+By default /rosout and /parameter_events are left out (wall-clock content, not deterministic).
+The bag logic (schemas, QoS YAML, metadata, chunk policy) is in vessel_sim.bag.
+"""
+import importlib
+import re
+import sys
+
+import rclpy
+from rclpy.clock import Clock as RosClock, ClockType
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from ..bag.msgdefs import DefinitionNotFound, full_definition, stamp_first
+from ..bag.qos import from_rclpy
+from ..bag.stamps import cdr_stamp_ns
+from ..bag.writer import BagError, BagWriter
+from ..models.base import ParameterError
+from .common import declare_checked, use_sim_time_override
+
+DEFAULT_EXCLUDE = r'^/(rosout|parameter_events)$'
+MIN_DEPTH = 1000      # subscription queue: no drops at IMU rates while the file is written
+
+
+def message_class(type_name):
+    pkg, kind, name = type_name.split('/')
+    return getattr(importlib.import_module(f'{pkg}.{kind}'), name)
+
+
+class Recorder(Node):
+    def __init__(self):
+        super().__init__('recorder', parameter_overrides=use_sim_time_override())
+        output = declare_checked(self, 'output', 'bag')
+        if not output:
+            raise ParameterError('output', output, 'a directory path')
+        self.topics = list(self.declare_parameter(
+            'topics', Parameter.Type.STRING_ARRAY).value or [])
+        self.regex = self._regex('regex', '')
+        self.exclude = self._regex('exclude', DEFAULT_EXCLUDE)
+        types = self.declare_parameter('types', Parameter.Type.STRING_ARRAY).value or []
+        period = declare_checked(self, 'discovery_period', 0.5, low=0.0, high=60.0,
+                                 low_open=True)
+        compression = declare_checked(self, 'compression', 'zstd',
+                                      choices=['zstd', 'lz4', 'none'])
+        chunk_size = declare_checked(self, 'chunk_size', 1 << 20, low=1024)
+        chunk_period = declare_checked(self, 'chunk_period', 1.0, low=0.0, high=1.0,
+                                       low_open=True)
+        max_size = declare_checked(self, 'max_bag_size', 0, low=0)
+        max_duration = declare_checked(self, 'max_bag_duration', 0.0, low=0.0)
+        self.pre = pre = {}
+        for item in types:
+            name, sep, type_name = item.partition('=')
+            if not sep or type_name.count('/') != 2:
+                raise ParameterError('types', item, "'/topic=pkg/msg/Type' entries")
+            pre[name] = type_name
+
+        self.writer = BagWriter(output, compression=compression, chunk_size=chunk_size,
+                                chunk_period=chunk_period, split_size=max_size,
+                                split_duration=max_duration)
+        self.failed = None
+        self.clock_ns = 0
+        self.subs = {}           # topic -> (subscription, type, qos key)
+        self.skipped = set()
+        for name, type_name in pre.items():
+            self._subscribe(name, type_name, None)
+        self.create_timer(period, self.discover, clock=RosClock(clock_type=ClockType.STEADY_TIME))
+        self.discover()
+        self.get_logger().info(f'recording to {self.writer.dir}')
+
+    def _regex(self, name, default):
+        value = self.declare_parameter(name, default).value
+        try:
+            return re.compile(value) if value else None
+        except re.error as err:
+            raise ParameterError(name, value, f'a Python regular expression ({err})') from None
+
+    def selected(self, name):
+        if self.exclude is not None and self.exclude.search(name) and name not in self.topics:
+            return False
+        if not self.topics and self.regex is None:
+            return '/_' not in name          # all topics, hidden ones excepted
+        if name in self.topics or name in self.pre:
+            return True
+        return bool(self.regex is not None and self.regex.search(name))
+
+    def discover(self):
+        for name, types in self.get_topic_names_and_types():
+            if not (self.selected(name) or name == '/clock') or not types:
+                continue
+            pubs = self.get_publishers_info_by_topic(name)
+            if not pubs:
+                continue
+            offered = [p.qos_profile for p in pubs]
+            qos = self._subscription_qos(offered)
+            key = (qos.reliability, qos.durability)
+            current = self.subs.get(name)
+            if current is not None and (current[2] is None and self._compatible(offered)
+                                        or current[2] == key):
+                continue
+            self._subscribe(name, types[0], qos)
+
+    @staticmethod
+    def _compatible(offered):
+        """A pre-subscription (reliable, volatile) matches only reliable publishers."""
+        return all(q.reliability == ReliabilityPolicy.RELIABLE for q in offered)
+
+    @staticmethod
+    def _subscription_qos(offered):
+        reliable = all(q.reliability == ReliabilityPolicy.RELIABLE for q in offered)
+        latched = all(q.durability == DurabilityPolicy.TRANSIENT_LOCAL for q in offered)
+        depth = max([MIN_DEPTH] + [q.depth for q in offered])
+        return QoSProfile(
+            depth=depth, history=HistoryPolicy.KEEP_LAST,
+            reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+
+    def _subscribe(self, name, type_name, qos):
+        """Subscribe raw to `name`; qos None = pre-subscription before any publisher."""
+        record = self.selected(name)
+        try:
+            cls = message_class(type_name)
+            header_stamp = stamp_first(type_name)
+            if record:
+                full_definition(type_name)        # the schema must exist before we record
+        except (ImportError, AttributeError, ValueError, DefinitionNotFound) as err:
+            if (name, type_name) not in self.skipped:
+                self.skipped.add((name, type_name))
+                self.get_logger().warning(f'not recording {name} ({type_name}): {err}')
+            return
+        old = self.subs.pop(name, None)
+        if old is not None:
+            self.destroy_subscription(old[0])
+        is_clock = name == '/clock'
+
+        def on_message(data):
+            if self.failed is not None:
+                return
+            t_ns = cdr_stamp_ns(data) if header_stamp else None
+            if is_clock and t_ns is not None:
+                self.clock_ns = t_ns
+            if not record:
+                return
+            try:
+                if name not in self.writer.by_name:
+                    # channel registered on the first message, with the QoS offered by then
+                    offered = [from_rclpy(p.qos_profile)
+                               for p in self.get_publishers_info_by_topic(name)]
+                    self.writer.add_topic(name, type_name, offered)
+                self.writer.write(name, self.clock_ns if t_ns is None else t_ns, data)
+            except BagError as err:
+                self.failed = err
+                raise
+
+        sub_qos = qos or QoSProfile(depth=MIN_DEPTH, reliability=ReliabilityPolicy.RELIABLE,
+                                    durability=DurabilityPolicy.VOLATILE,
+                                    history=HistoryPolicy.KEEP_LAST)
+        sub = self.create_subscription(cls, name, on_message, sub_qos, raw=True)
+        key = None if qos is None else (qos.reliability, qos.durability)
+        self.subs[name] = (sub, type_name, key)
+        if record:
+            self.get_logger().info(f'recording {name} ({type_name})')
+
+    def close(self):
+        """Finalise the bag (chunks, summary, metadata.yaml). Not after a write failure."""
+        if self.failed is None and not self.writer.closed:
+            self.writer.close()
+            print(f'recorder: bag written: {self.writer.dir}', file=sys.stderr)  # rclpy is down
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    node, code = None, 0
+    prog = 'recorder'
+    try:
+        node = Recorder()
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        executor.spin()
+    except ParameterError as err:
+        print(f'{prog}: {err}', file=sys.stderr)
+        code = 2
+    except BagError as err:
+        print(f'{prog}: {err}', file=sys.stderr)
+        code = 1
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            try:
+                node.close()
+            except BagError as err:
+                print(f'{prog}: {err}', file=sys.stderr)
+                code = 1
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.try_shutdown()
+    sys.exit(code)
+
+
+if __name__ == '__main__':
+    main()
