@@ -50,7 +50,7 @@ def ned_to_geodetic(north, east, down, lat0, lon0, alt0):
     for _ in range(3):
         lat += (target - meridian_arc(lat)) / meridian_radius(lat)
     lon = lon0 + east / (normal_radius(lat) * math.cos(lat))
-    return lat, lon, alt0 - down
+    return lat, lon, float(alt0 - down)
 
 
 class Gnss(Sensor):

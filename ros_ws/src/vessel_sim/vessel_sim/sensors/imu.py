@@ -109,7 +109,8 @@ class Imu(Sensor):
 
     def _orientation_variance(self, truth):
         if self.max_tilt < math.inf:
-            tilt = math.acos(max(-1.0, min(1.0, math.cos(truth.euler[0]) * math.cos(truth.euler[1]))))
+            c = math.cos(truth.euler[0]) * math.cos(truth.euler[1])
+            tilt = math.acos(max(-1.0, min(1.0, c)))
             if tilt > self.max_tilt:
                 return _UNAVAILABLE
         return self._orient_var

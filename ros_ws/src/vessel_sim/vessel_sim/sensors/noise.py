@@ -67,7 +67,7 @@ class NoiseChannel:
         self.size = int(size)
         self.period = float(period)
         self._rng = rng
-        self.sigma = float(density) / math.sqrt(self.period) if density is not None else float(sigma)
+        self.sigma = float(sigma) if density is None else float(density) / math.sqrt(self.period)
         self.bias_walk = float(bias_walk)
         self.bias_tau = float(bias_tau)
         self.quantum = float(quantum)
@@ -90,7 +90,8 @@ class NoiseChannel:
         if dt != self._walk_dt:
             if math.isfinite(self.bias_tau):
                 self._phi = math.exp(-dt / self.bias_tau)
-                var = -self.bias_walk ** 2 * self.bias_tau / 2.0 * math.expm1(-2.0 * dt / self.bias_tau)
+                var = -self.bias_walk ** 2 * self.bias_tau / 2.0 \
+                    * math.expm1(-2.0 * dt / self.bias_tau)
             else:
                 self._phi, var = 1.0, self.bias_walk ** 2 * dt
             self._walk_sigma, self._walk_dt = math.sqrt(var), dt

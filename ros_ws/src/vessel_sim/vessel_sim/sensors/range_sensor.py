@@ -1,4 +1,5 @@
-"""Single-beam range sensors: altimeter, forward range sonar, hydrofoil height sensor. No ROS imports.
+"""Single-beam range sensors: altimeter, forward range sonar, hydrofoil height sensor.
+No ROS imports.
 
 Keys: kind (altitude | forward | height), min_range, max_range [m], field_of_view [rad],
 radiation (ultrasound | infrared), and the noise keys of noise.py at the same level.
