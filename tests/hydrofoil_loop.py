@@ -1,7 +1,8 @@
 """Pure-Python closed loop of the hydrofoil plant and the foil-height law (no ROS), for tests.
 
-Sensors are ideal here unless `sensors` is given (the vessel_sim.sensors library): the law sees
-the height above the local surface, the attitude, the rates and the specific force at the CG.
+The law sees only the emulated sensors of params/hydrofoil.yaml (vessel_sim.sensors): the height
+sensor's range to the local surface and the IMU (vertical gyro, rate gyros, accelerometers with
+their second-order dynamics), sampled at the law's period.
 """
 import numpy as np
 
@@ -10,6 +11,7 @@ from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
 from vessel_sim.models.base import rk4_step
 from vessel_sim.models.hydrofoil import FLAPS, HydrofoilModel
+from vessel_sim.sensors.factory import make_sensors
 
 FT = 0.3048
 
@@ -30,17 +32,19 @@ def run(mode, duration, initial=None, setpoint=(11.5 * FT, 0.0, 0.0), environmen
     init = dict(cfg['initial'], **(initial or {}))
     x = model.initial_state(init)
     law = FoilHeightLaw(mode, dt=dt, gravity=env.gravity, **(law_gains or {}))
+    sensors = make_sensors(cfg['sensors'], seed)
     cmd = model.default_command()
     out = {k: [] for k in ('t', 'height_cg', 'pitch', 'roll', 'flaps', 'accel_up', 'accel_bow',
                            'submergence', 'sensor', 'events')}
     n = int(round(duration / dt))
-    bow_arm = model.sensor_point[0]
+    bow_arm = sensors['height'].position[0]
     for k in range(n + 1):
         t = k * dt
         tr = model.truth(t, x, cmd, env)
-        h_s = tr.extra['height_above_surface']
-        flaps = law.step(h_s, tr.euler[0], tr.euler[1], tr.angular_velocity, tr.specific_force,
-                         setpoint)
+        h_s = sensors['height'].sample(tr, env).range
+        imu = sensors['imu'].sample(tr, env)
+        flaps = law.step(h_s, imu.orientation[0], imu.orientation[1], imu.angular_velocity,
+                         imu.linear_acceleration, setpoint)
         if forward_only:          # S7: aft flaps fixed, forward flap 5 deg/ft on the sensor
             flaps = np.array([flaps[0], 0.0, 0.0, 0.0])
         if aft_only_gain is not None:   # S8/S9: forward fixed, aft mid = K (h_ref - h_S) deg/ft

@@ -57,9 +57,32 @@ model:
                                     #     (L1146, read as the strut-drag moment [I]) implies for three
                                     #     struts at trim (4.0 and 5.64 ft wetted): 14.29 ft^3 /
                                     #     (4.25 ft x 223.5 ft^2); Hoerner-like section + spray drag
-  # height sensor (the `sensors:` height entry must use the same point)
-  height_sensor_x: "68.0 ft"        # [R] LXH
-  height_sensor_z: "0.0 ft"         # [I] no vertical offset in the listing (HACT = -Z_E + LXH theta)
+
+# Sensors (hydrofoil.md section 8). The thesis treats the height sensor as ideal and names the
+# 2nd-order form wn^2/(s^2 + 2 zeta wn s + wn^2) of the rate gyros and accelerometers without
+# numbers [U]; the values below are project choices [P]: well above the craft's modes
+# (<= 7 rad/s) and the control bandwidth, as for the miniature rate gyros and servo
+# accelerometers of the period. No noise: the thesis's runs are noise-free (add noise keys of
+# vessel_sim/sensors/noise.py in a scenario to study it). Sampled at the control rate, 40 Hz
+# (the listing's 0.025 s step).
+sensors:
+  height:
+    type: range
+    kind: height                    # to the LOCAL water surface below the sensor (H_HS)
+    rate: 40.0
+    position: ["68.0 ft", 0.0, 0.0] # [R] LXH forward of the CG; no vertical offset [I]
+    min_range: 0.0
+    max_range: "30 ft"              # [P] sonar/ultrasonic altimeter span
+    field_of_view: "10 deg"         # [P] reported only
+    radiation: ultrasound           # [R] "ultrasonic and sonar types"
+  imu:
+    type: imu
+    rate: 40.0
+    position: [0.0, 0.0, 0.0]       # at the CG (the thesis's lateral accelerometer is at the CG)
+    gyro: {wn: 60.0, zeta: 0.7}             # [P] rate gyros, wn 60 rad/s (9.5 Hz)
+    accelerometer: {wn: 40.0, zeta: 0.7}    # [P] accelerometers, wn 40 rad/s (6.4 Hz)
+    attitude: {source: vertical_gyro}       # [R] vertical gyro: pitch and roll, ideal
+    heading: {}                             # ideal heading (not used by the thesis's law)
 
 # The thesis's constants for the world: rho = 2.0 slug/ft^3 (DENSE), g = 32.2 ft/s^2 (G).
 environment:

@@ -74,10 +74,9 @@ class HydrofoilModel(VesselModel):
         self.strut_side_slope = p('strut_side_slope')
         self.strut_cd = p('strut_drag_coefficient', 0.0)
         self.strut_force_point = p('strut_force_point', 0.0, 1.0)
-        self.sensor_point = np.array([p('height_sensor_x'), 0.0, p('height_sensor_z')])
-        # every point whose local water is needed: 4 foils, 2 aft struts (the forward strut
-        # shares the forward foil's point), the height sensor
-        self._points = np.vstack([self.foil_points, self.strut_points[1:], self.sensor_point])
+        # every point whose local water is needed: 4 foils and 2 aft struts (the forward strut
+        # shares the forward foil's point)
+        self._points = np.vstack([self.foil_points, self.strut_points[1:]])
         self.command_fields = {f: CommandField(1, -self.flap_limit, self.flap_limit)
                                for f in FLAPS}
         self.extra_state_names = FLAPS if self.flap_time_constant > 0.0 else ()
@@ -109,11 +108,9 @@ class HydrofoilModel(VesselModel):
         return ned, eta, vel @ R        # rows: R.T @ v_ned
 
     def submergence(self, t, x, env):
-        """Depth below the local water surface of the foil centres and strut feet [m]
-        (FOILS order, then the aft struts), and the height sensor's height above it."""
+        """Depth of the foil panel centres below the local water surface [m] (FOILS order)."""
         ned, eta, _ = self.water(t, x, env)
-        depth = ned[:, 2] + eta
-        return depth[:-1], -depth[-1]
+        return ned[0:4, 2] + eta[0:4]
 
     # ---- dynamics ---------------------------------------------------------------------------
     def forces(self, t, x, cmd, env):
@@ -174,15 +171,18 @@ class HydrofoilModel(VesselModel):
 
     # ---- outputs ----------------------------------------------------------------------------
     def truth(self, t, x, cmd, env):
-        base = super().truth(t, x, cmd, env)
-        foils, sensor_height = self.submergence(t, x, env)
+        """Ground truth; extras: foil submergences, wave elevation at the CG, body angular
+        acceleration (for accelerometers away from the CG)."""
+        xdot = self.derivatives(t, x, cmd, env)
+        v, w = x[6:9], x[9:12]
+        R = rotation_ned_from_body(*x[3:6])
+        specific_force = xdot[6:9] + np.cross(w, v) - env.gravity * R[2, :]
         wave_cg = 0.0 if env.waves is None else float(env.waves.elevation(t, x[0], x[1]))
-        extra = {'height_above_surface': sensor_height, 'foil_submergence': foils[0:4],
-                 'wave_elevation_cg': wave_cg}
-        return Truth(t=base.t, position=base.position, euler=base.euler, velocity=base.velocity,
-                     angular_velocity=base.angular_velocity,
-                     specific_force=base.specific_force, water_velocity=base.water_velocity,
-                     extra=extra)
+        extra = {'foil_submergence': self.submergence(t, x, env), 'wave_elevation_cg': wave_cg,
+                 'angular_acceleration': xdot[9:12]}
+        return Truth(t=t, position=x[0:3].copy(), euler=x[3:6].copy(), velocity=v.copy(),
+                     angular_velocity=w.copy(), specific_force=specific_force,
+                     water_velocity=v - R.T @ env.current_ned(t, x[0:3]), extra=extra)
 
     def actuator_state(self, x, cmd):
         f = self.flap_angles(x, cmd)
@@ -191,7 +191,7 @@ class HydrofoilModel(VesselModel):
 
     def events(self, t, x, env):
         """Broaching: a foil panel centre above the local water surface (it then has no lift)."""
-        foils, _ = self.submergence(t, x, env)
+        foils = self.submergence(t, x, env)
         out = [FOILS[i] for i in range(4) if foils[i] <= 0.0]
         if not out:
             return []
