@@ -57,7 +57,8 @@ def test_thrust_never_exceeds_a_limit_and_direction_is_kept():
             saturated += 1
             assert 0.0 < result.scale < 1.0
             # same direction: achieved is a positive multiple of the demand
-            assert result.achieved == pytest.approx(result.scale * tau, abs=1e-7 * np.abs(tau).max())
+            tolerance = 1e-7 * np.abs(tau).max()
+            assert result.achieved == pytest.approx(result.scale * tau, abs=tolerance)
             # on the boundary of the attainable set: some thruster at its limit
             at_limit = np.isclose(result.thrust, FMAX) | np.isclose(result.thrust, FMIN)
             assert at_limit.any()

@@ -161,11 +161,13 @@ class DeadReckoning:
 
     # ---- estimate ----------------------------------------------------------------------------
     def predict(self, t):
-        """Integrate the horizontal position to time t with the latest NED velocity."""
-        if self._t is not None and t > self._t and self.dvl_valid(t):
-            dt = t - self._t
-            self.north += self.velocity[0] * dt
-            self.east += self.velocity[1] * dt
+        """Integrate the horizontal position to time t with the latest NED velocity, for at most
+        `dvl_timeout` past the last bottom-lock sample (then the position is held)."""
+        if self._t is not None and self._t_dvl is not None:
+            end = min(t, self._t_dvl + self.dvl_timeout)
+            if end > self._t:
+                self.north += self.velocity[0] * (end - self._t)
+                self.east += self.velocity[1] * (end - self._t)
         if self._t is None or t > self._t:
             self._t = t
 
