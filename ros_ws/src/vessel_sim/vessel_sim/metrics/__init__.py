@@ -1,0 +1,1 @@
+"""Metrics of recorded runs, per vessel (plain Python, no ROS)."""

@@ -1,0 +1,291 @@
+"""Standard manoeuvring measures of a ship run (ITTC 7.5-04-02-01, IMO MSC.137(76)).
+
+Core functions take plain arrays (SI, rad, NED); the scenario entry points (`turning`, `zigzag`,
+`spiral`, `reverse_spiral`, `crash_stop`) take a run's `series` (topic -> field -> array, from
+a recording or `vessel_sim.manoeuvres.run`) and the scenario dict, and return a flat dict with
+lengths also in ship lengths and angles in degrees. No ROS imports.
+"""
+import math
+
+import numpy as np
+
+KNOT = 1852.0 / 3600.0
+
+
+# ---- helpers ---------------------------------------------------------------------------------
+def _crossing(t, y, level, start=0):
+    """First time after index `start` where y reaches `level` from below (linear interpolation),
+    with the index after it; (nan, None) if never."""
+    idx = np.nonzero((y[start + 1:] >= level) & (y[start:-1] < level))[0]
+    if idx.size == 0:
+        return math.nan, None
+    i = start + int(idx[0])
+    f = (level - y[i]) / (y[i + 1] - y[i])
+    return t[i] + f * (t[i + 1] - t[i]), i + 1
+
+
+def _interp_at(t, t_query, *arrays):
+    return [float(np.interp(t_query, t, a)) for a in arrays]
+
+
+def _peak(t, y, i0, i1):
+    """Maximum of y on [i0, i1) refined by a parabola through the top sample and neighbours."""
+    seg = y[i0:i1]
+    k = int(np.argmax(seg)) + i0
+    if i0 < k < min(i1, len(y)) - 1:
+        a, b, c = y[k - 1], y[k], y[k + 1]
+        den = a - 2.0 * b + c
+        if den < 0.0:
+            return b - 0.25 * (a - c) ** 2 / den, k
+    return float(y[k]), k
+
+
+def fit_circle(x, y):
+    """Least-squares circle (Kasa): centre (xc, yc) and radius."""
+    A = np.column_stack([x, y, np.ones_like(x)])
+    b = x * x + y * y
+    sol = np.linalg.lstsq(A, b, rcond=None)[0]
+    xc, yc = sol[0] / 2.0, sol[1] / 2.0
+    return xc, yc, math.sqrt(sol[2] + xc * xc + yc * yc)
+
+
+def _track_frame(north, east, heading0, i0):
+    """Positions relative to the execute point, along (x) and across (y, to starboard) the
+    approach course."""
+    dn, de = north - north[i0], east - east[i0]
+    c, s = math.cos(heading0), math.sin(heading0)
+    return c * dn + s * de, -s * dn + c * de
+
+
+# ---- turning circle --------------------------------------------------------------------------
+def turning_measures(t, north, east, heading, u, v, r, execute_time, length):
+    """Advance and transfer at 90 deg, tactical diameter (transfer at 180 deg), steady
+    diameter (circle fit over the part beyond 360 deg of heading change, else beyond 180),
+    speed ratio, speed loss and drift angle (tan beta = -v/u, ITTC) in the steady turn."""
+    i0 = int(np.searchsorted(t, execute_time))
+    psi = np.unwrap(heading)
+    change = psi - psi[i0]
+    side = 1.0 if change[-1] >= 0.0 else -1.0          # starboard +1, port -1
+    ch = side * change
+    x, y = _track_frame(north, east, psi[i0], i0)
+    y = side * y                                        # transfer positive towards the turn
+    out = {'side': 'starboard' if side > 0 else 'port'}
+    for deg in (90.0, 180.0):
+        tq, _ = _crossing(t, ch, math.radians(deg), i0)
+        xq, yq = _interp_at(t, tq, x, y) if math.isfinite(tq) else (math.nan, math.nan)
+        out[f'time_to_{int(deg)}'] = tq - execute_time
+        out[f'advance_{int(deg)}'] = xq
+        out[f'transfer_{int(deg)}'] = yq
+    out['tactical_diameter'] = out.pop('transfer_180')
+    out['advance'] = out['advance_90']
+    out['transfer'] = out['transfer_90']
+    steady_from = 2.0 * math.pi if ch[-1] >= 2.0 * math.pi + math.radians(90) else math.pi
+    sel = ch >= steady_from
+    if np.count_nonzero(sel) >= 3 and ch[-1] - steady_from >= math.radians(90):
+        _, _, radius = fit_circle(north[sel], east[sel])
+        speed = np.hypot(u[sel], v[sel])
+        out['steady_diameter'] = 2.0 * radius
+        out['steady_speed'] = float(np.mean(speed))
+        out['steady_yaw_rate'] = float(np.mean(np.abs(r[sel])))
+        out['drift_angle'] = float(np.mean(np.arctan2(-side * v[sel], u[sel])))  # outward +
+    else:
+        for k in ('steady_diameter', 'steady_speed', 'steady_yaw_rate', 'drift_angle'):
+            out[k] = math.nan
+    u0 = math.hypot(*_interp_at(t, execute_time, u, v))
+    out['approach_speed'] = u0
+    out['speed_ratio'] = out['steady_speed'] / u0
+    out['speed_loss'] = 1.0 - out['speed_ratio']
+    for k in ('advance', 'transfer', 'tactical_diameter', 'steady_diameter'):
+        out[k + '_L'] = out[k] / length
+    return out
+
+
+# ---- zig-zag ---------------------------------------------------------------------------------
+def zigzag_measures(t, north, east, heading, execute_time, check_angle, first_side, length):
+    """Executes (heading change passes the check angle, alternating sides), overshoot angles
+    (peak heading change beyond the check angle after each execute), initial turning time (to
+    the first execute), and the period (first to third execute) in s and ship lengths."""
+    i0 = int(np.searchsorted(t, execute_time))
+    psi = np.unwrap(heading)
+    change = (psi - psi[i0]) * (1.0 if first_side == 'starboard' else -1.0)
+    sign, start, executes = 1.0, i0, []
+    while True:
+        te, ie = _crossing(t, sign * change, check_angle, start)
+        if ie is None:
+            break
+        executes.append((te, ie, sign))
+        sign, start = -sign, ie
+    out = {'executes': [te - execute_time for te, _, _ in executes]}
+    overshoots = []
+    for k, (te, ie, sg) in enumerate(executes):
+        end = executes[k + 1][1] if k + 1 < len(executes) else len(t)
+        if k + 1 >= len(executes):
+            break      # the peak after the last execute may not be reached yet
+        peak, _ = _peak(t, sg * change, ie - 1, end)
+        overshoots.append(math.degrees(peak - check_angle))
+    out['overshoots_deg'] = overshoots
+    out['first_overshoot_deg'] = overshoots[0] if overshoots else math.nan
+    out['second_overshoot_deg'] = overshoots[1] if len(overshoots) > 1 else math.nan
+    out['initial_turning_time'] = out['executes'][0] if executes else math.nan
+    if executes:
+        dist = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(north), np.diff(east)))])
+        d_exec = float(np.interp(executes[0][0], t, dist) - np.interp(execute_time, t, dist))
+        out['initial_turning_distance_L'] = d_exec / length
+    if len(executes) >= 3:
+        t1, t3 = executes[0][0], executes[2][0]
+        dist = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(north), np.diff(east)))])
+        out['period'] = t3 - t1
+        out['period_L'] = float(np.interp(t3, t, dist) - np.interp(t1, t, dist)) / length
+    else:
+        out['period'] = out['period_L'] = math.nan
+    return out
+
+
+# ---- spirals and stopping --------------------------------------------------------------------
+def steady_segments(t, command, quantity, settle_fraction=0.5):
+    """For each segment where `command` is constant: (command, mean quantity over the last
+    `1 - settle_fraction` of the segment, mean command there)."""
+    edges = np.nonzero(np.abs(np.diff(command)) > 1e-9)[0] + 1
+    bounds = np.concatenate([[0], edges, [len(t)]])
+    out = []
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        if b - a < 4:
+            continue
+        k = a + int((b - a) * settle_fraction)
+        out.append((float(command[a]), float(np.mean(quantity[k:b]))))
+    return out
+
+
+def stopping_measures(t, north, east, heading, u, execute_time, length):
+    """Head reach (along the approach course), lateral deviation, track reach (distance run)
+    and time from execute until the ship is dead in the water (surge through zero)."""
+    i0 = int(np.searchsorted(t, execute_time))
+    psi = np.unwrap(heading)
+    x, y = _track_frame(north, east, psi[i0], i0)
+    ts, _ = _crossing(t, -u, 0.0, i0)
+    if not math.isfinite(ts):
+        return {k: math.nan for k in ('head_reach', 'lateral_deviation', 'track_reach',
+                                      'time_to_stop', 'head_reach_L', 'track_reach_L')}
+    xs, ys = _interp_at(t, ts, x, y)
+    dist = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(north), np.diff(east)))])
+    track = float(np.interp(ts, t, dist) - dist[i0])
+    return {'head_reach': xs, 'lateral_deviation': ys, 'track_reach': track,
+            'time_to_stop': ts - execute_time, 'head_reach_L': xs / length,
+            'track_reach_L': track / length}
+
+
+# ---- IMO MSC.137(76) -------------------------------------------------------------------------
+def imo_check(length, speed, turning=None, zigzag_10=None, zigzag_20=None, stopping=None):
+    """Each applicable criterion: (value, limit, passed). Overshoot limits depend on L/V [s]."""
+    lv = length / speed
+    res = {}
+    if turning is not None:
+        res['advance_L'] = (turning['advance_L'], 4.5)
+        res['tactical_diameter_L'] = (turning['tactical_diameter_L'], 5.0)
+    if zigzag_10 is not None:
+        first = 10.0 if lv < 10.0 else (20.0 if lv >= 30.0 else 5.0 + 0.5 * lv)
+        second = 25.0 if lv < 10.0 else (40.0 if lv >= 30.0 else 17.5 + 0.75 * lv)
+        res['initial_turning_distance_L'] = (zigzag_10['initial_turning_distance_L'], 2.5)
+        res['zigzag_10_first_overshoot_deg'] = (zigzag_10['first_overshoot_deg'], first)
+        res['zigzag_10_second_overshoot_deg'] = (zigzag_10['second_overshoot_deg'], second)
+    if zigzag_20 is not None:
+        res['zigzag_20_first_overshoot_deg'] = (zigzag_20['first_overshoot_deg'], 25.0)
+    if stopping is not None:
+        res['track_reach_L'] = (stopping['track_reach_L'], 15.0)
+    return {k: {'value': v, 'limit': lim, 'passed': bool(v <= lim)} for k, (v, lim) in res.items()}
+
+
+# ---- scenario entry points (series, scenario) -> dict --------------------------------------
+def _ns(scenario):
+    return scenario.get('namespace') or '/' + scenario.get('vessel', 'ship')
+
+
+def _params(scenario):
+    """Parameters of the manoeuvre node in the scenario (the first vessel_sim manoeuvre node)."""
+    for node in scenario.get('nodes') or []:
+        if node.get('executable') == 'manoeuvre':
+            return dict(node.get('parameters') or {})
+    return {}
+
+
+def _state(series, scenario):
+    s = series[_ns(scenario) + '/state']
+    return s['t'], s['north'], s['east'], s['heading'], s['surge'], s['sway'], s['yaw_rate']
+
+
+def _length(scenario):
+    """Ship length from the scenario's model overrides, else the vessel's parameter file."""
+    from ..config import load_vessel_config
+    model = scenario.get('model') or {}
+    if 'length' in model:
+        return float(load_vessel_config('ship', overrides={'model.length': model['length']})
+                     ['model']['length'])
+    return float(load_vessel_config(scenario.get('vessel', 'ship'))['model']['length'])
+
+
+def turning(series, scenario):
+    t, n, e, h, u, v, r = _state(series, scenario)
+    p = _params(scenario)
+    m = turning_measures(t, n, e, h, u, v, r, float(p.get('execute_time', 0.0)),
+                         _length(scenario))
+    m['imo'] = imo_check(_length(scenario), m['approach_speed'], turning=m)
+    return _degrees(m, ('drift_angle',), ('steady_yaw_rate',))
+
+
+def zigzag(series, scenario):
+    t, n, e, h, u, v, r = _state(series, scenario)
+    p = _params(scenario)
+    check = math.radians(float(p.get('check_angle', p.get('rudder_angle', 20.0))))
+    m = zigzag_measures(t, n, e, h, float(p.get('execute_time', 0.0)), check,
+                        p.get('first_side', 'starboard'), _length(scenario))
+    speed = float(np.hypot(u[0], v[0]))
+    angle = float(p.get('rudder_angle', 20.0))
+    if abs(angle - 10.0) < 1e-9 and abs(math.degrees(check) - 10.0) < 1e-9:
+        m['imo'] = imo_check(_length(scenario), speed, zigzag_10=m)
+    elif abs(angle - 20.0) < 1e-9 and abs(math.degrees(check) - 20.0) < 1e-9:
+        m['imo'] = imo_check(_length(scenario), speed, zigzag_20=m)
+    return m
+
+
+def spiral(series, scenario):
+    ns = _ns(scenario)
+    t, _, _, _, _, _, r = _state(series, scenario)
+    cmd = series[ns + '/cmd/control_surfaces']
+    rud = np.interp(t, cmd['t'], cmd['rudder'])
+    rud = np.round(rud, 6)     # held order: piecewise constant
+    pairs = steady_segments(t, rud, r)
+    return {'rudder_deg': [math.degrees(a) for a, _ in pairs],
+            'steady_yaw_rate_deg_s': [math.degrees(b) for _, b in pairs]}
+
+
+def reverse_spiral(series, scenario):
+    t, _, _, _, _, _, r = _state(series, scenario)
+    act = series[_ns(scenario) + '/actuators']
+    p = _params(scenario)
+    hold = float(p.get('hold', 600.0))
+    t_exec = float(p.get('execute_time', 0.0))
+    seg = np.floor((t - t_exec) / hold)
+    rud = np.interp(t, act['t'], act['surfaces.rudder'])
+    out = {'steady_yaw_rate_deg_s': [], 'mean_rudder_deg': []}
+    for k in np.unique(seg[seg >= 0]):
+        sel = (seg == k) & (t >= t_exec + (k + 0.5) * hold)
+        if np.count_nonzero(sel) >= 2:
+            out['steady_yaw_rate_deg_s'].append(math.degrees(float(np.mean(r[sel]))))
+            out['mean_rudder_deg'].append(math.degrees(float(np.mean(rud[sel]))))
+    return out
+
+
+def crash_stop(series, scenario):
+    t, n, e, h, u, v, r = _state(series, scenario)
+    p = _params(scenario)
+    m = stopping_measures(t, n, e, h, u, float(p.get('execute_time', 0.0)), _length(scenario))
+    m['imo'] = imo_check(_length(scenario), float(u[0]), stopping=m)
+    return m
+
+
+def _degrees(m, angles, rates):
+    for k in angles:
+        m[k + '_deg'] = math.degrees(m.pop(k))
+    for k in rates:
+        m[k + '_deg_s'] = math.degrees(m.pop(k))
+    return m
