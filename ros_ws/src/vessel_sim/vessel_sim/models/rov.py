@@ -41,7 +41,7 @@ import math
 
 import numpy as np
 
-from .base import CommandField, ParameterError, VesselModel, euler_rate_matrix, \
+from .base import GRAVITY, CommandField, ParameterError, VesselModel, euler_rate_matrix, \
     rotation_ned_from_body
 from .thruster_geometry import THRUSTER_NAMES, configuration_matrix, thruster_axes
 
@@ -107,7 +107,7 @@ class RovModel(VesselModel):
         # through the roll axis, so rotation adds nothing along their axes.
         yaw_arm = np.array([[self.arm_port], [-self.arm_starboard], [0.0], [0.0]])
         self._advance = np.hstack([thruster_axes(self.inclination), yaw_arm])
-        self._weight = self.mass_in_air * 9.80665
+        self._weight = self.mass_in_air * GRAVITY
         self._last_t, self._last_env = 0.0, None
         self._demand_key, self._demand = None, None
 
@@ -116,10 +116,6 @@ class RovModel(VesselModel):
         """Thrust demand after the dead band and the thrust limits [N]."""
         d = np.where(np.abs(demand) < self.thrust_dead_band, 0.0, demand)
         return np.clip(d, self.thrust_min, self.thrust_max)
-
-    def thrust_coefficient(self, rho):
-        """Bollard thrust coefficient K_T [N/(rad/s)^2] ahead; astern times reverse_thrust_ratio."""
-        return self._kt_per_rho * rho
 
     def thrusts(self, omega, water_velocity_body, r, rho):
         """Produced thrusts [N] from shaft speeds and the water velocity at the vehicle."""
