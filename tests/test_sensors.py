@@ -1,10 +1,12 @@
 """Sensor emulation: IMU, pressure, DVL against their configured models; seeding, dropouts,
 faults and configuration errors of the factory."""
 import math
+import os
 
 import numpy as np
 import pytest
 
+from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
 from vessel_sim.models.base import ParameterError
 from vessel_sim.sensors.factory import make_sensors
@@ -306,3 +308,22 @@ def test_unit_strings_are_converted():
     s = one({'type': 'pressure', 'full_scale': '300 psi', 'rate': 10})
     assert s.full_scale == pytest.approx(300 * PSI)
     assert s.topic == 'pressure' and s.frame_id == 'pressure_link' and s.period == 0.1
+
+
+# ---- the ROV's parameter file against rov.md section 1 -------------------------------------------
+
+def test_rov_sensor_section_matches_the_seed():
+    path = os.path.join(os.path.dirname(__file__), '..', 'ros_ws', 'src', 'vessel_sim', 'params',
+                        'rov.yaml')
+    s = make_sensors(load_vessel_config('rov', path=path)['sensors'], 0)
+    assert {k: (v.topic, v.frame_id) for k, v in s.items()} == {
+        'imu': ('imu/data', 'imu_link'), 'pressure': ('pressure', 'pressure_link'),
+        'dvl': ('dvl', 'dvl_link'), 'range': ('range', 'sonar_link')}
+    assert s['dvl'].altitude_topic == 'altitude'
+    assert (s['dvl'].min_altitude, s['dvl'].max_altitude) == (1.0, 200.0)
+    assert s['pressure'].noise.sigma == pytest.approx(0.005 * 300 * PSI / 2)
+    assert s['imu'].attitude.high == pytest.approx(15 * DEG)
+    assert s['imu'].max_tilt == pytest.approx(20 * DEG)
+    assert s['range'].max_range == 50.0
+    imu = s['imu']
+    assert imu.sample(truth(euler=(16 * DEG, 14 * DEG, 0)), ENV).orientation_variance[0] == -1

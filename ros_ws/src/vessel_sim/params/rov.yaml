@@ -87,3 +87,66 @@ model:
   # 1/(k_w + 2 k_q |W|) = 0.33 s near zero, 0.14 s at full thrust [CHOICE].
   speed_loop_gain: 3.0                # 1/s
   drive_voltage_max: 10.0             # V [CHOICE]: 100 N needs 8.7 V steady
+
+# Sensors (rov.md section 1; noise model in vessel_sim/sensors/noise.py). The seed's accuracies
+# "+-X" are read as 2-sigma white-noise bounds (sigma = X / 2), bias terms off unless stated
+# [CHOICE]. Mounting positions are not in the seed [CHOICE]; sensor axes are the body axes.
+sensors:
+  imu:
+    type: imu
+    topic: imu/data
+    frame_id: imu_link
+    rate: 100.0
+    position: [0.0, 0.0, 0.0]
+    # [CHOICE] the seed names no rate gyro or accelerometer: the MEMS-grade defaults of UUV
+    # Simulator's IMU plugin (urdf/imu_snippets.xacro, anchors.md section 3.2), Kalibr units:
+    # density [unit*sqrt(s)], bias_walk [unit/sqrt(s)], Gauss-Markov bias_tau [s], turn-on bias.
+    gyro: {density: 3.394e-4, bias_walk: 3.8785e-5, bias_tau: 1000.0, turn_on_bias: 0.0087}
+    accelerometer: {density: 0.004, bias_walk: 0.006, bias_tau: 300.0, turn_on_bias: 0.196}
+    # [read] electrolytic inclinometer, +-15 deg range (maximum 35 deg), accuracy +-2 deg as
+    # printed (OCR "+2 deg", could be +-0.2); gravity-referenced, saturates at the range.
+    attitude: {source: inclinometer, accuracy: "2 deg", range: "15 deg"}
+    # [read] flux-gate compass, accuracy +-5 deg as printed (OCR "+5 deg", could be +-0.5),
+    # valid for tilt < 20 deg (orientation reported invalid beyond).
+    heading: {accuracy: "5 deg", max_tilt: "20 deg"}
+  pressure:
+    type: pressure
+    topic: pressure
+    frame_id: pressure_link
+    rate: 10.0
+    position: [0.0, 0.0, 0.0]
+    full_scale: "300 psi"       # [read]; taken as absolute (psia): saturates 195.7 m deep
+    accuracy: 0.005             # [read] +-0.5 % of full scale -> sigma 5.17 kPa (0.51 m)
+    quantum: "31.56 Pa"         # [CHOICE] 16-bit conversion of the full scale
+  dvl:
+    type: dvl
+    topic: dvl
+    frame_id: dvl_link
+    altitude_topic: altitude    # the DVL's altitude as a sensor_msgs/Range
+    rate: 5.0                   # [CHOICE] bottom-track ping rate
+    position: [0.0, 0.0, 0.25]  # [CHOICE] under the frame (0.5 m high)
+    mode: bottom
+    min_altitude: "1 m"         # [read] 1200 kHz, altitude 1-200 m
+    max_altitude: "200 m"
+    velocity:
+      precision: 0.003          # [read] 0.3 cm/s at V = 1.0 m/s, one-sigma single-ping
+      precision_speed: 1.0
+      precision_floor: 0.001    # [CHOICE] 0.1 cm/s at rest: sigma = 0.001 + 0.002 |v|
+      scale_error: 0.002        # [read] accuracy +-0.4 %, read as 2 sigma
+      quantum: 0.001            # [CHOICE] 1 mm/s output resolution
+    # [CHOICE] ds_sim's beam range sigma 0.1 m (anchors.md 3.3) averaged over four beams.
+    altitude: {sigma: 0.05, quantum: 0.01}
+    field_of_view: "60 deg"     # four beams 30 deg off vertical (Janus)
+  range:
+    type: range
+    kind: forward               # along the body x axis to the structure (environment walls)
+    topic: range
+    frame_id: sonar_link
+    rate: 10.0
+    position: [0.5, 0.0, 0.0]   # [CHOICE] at the bow of the 1.0 m frame
+    min_range: "0.3 m"          # [CHOICE] single-beam echo sounder blanking distance
+    max_range: "50 m"
+    field_of_view: "6 deg"      # [CHOICE] reported only (narrow-beam geometry)
+    radiation: ultrasound
+    sigma: 0.05                 # [CHOICE] not in the seed
+    quantum: 0.01
