@@ -121,11 +121,16 @@ class Bag:
         self.path = os.fspath(path)
         files, self.problems = bag_files(self.path)
         self.topics = {}
+        self.start_ns, self.end_ns = None, None     # log time span of the readable messages
         self._sources = []          # per file: iterator factory of (t, topic, data)
         for f in files:
             self._open_file(f)
         if not self.topics and self.problems:
             raise BagReadError('; '.join(self.problems))
+
+    def _span(self, start, end):
+        self.start_ns = start if self.start_ns is None else min(self.start_ns, start)
+        self.end_ns = end if self.end_ns is None else max(self.end_ns, end)
 
     def _add_topic(self, topic):
         known = self.topics.get(topic.name)
@@ -149,6 +154,8 @@ class Bag:
                 qos=[_qos_from_rosbags(q) for q in c.ext.offered_qos_profiles],
                 type_hash=channel_metadata(reader.channels[c.id].metadata)
                 .get('topic_type_hash', ''), count=c.msgcount))
+        if reader.metadata.message_count:
+            self._span(reader.metadata.start_time, reader.metadata.end_time - 1)
 
         def source(topics, reader=reader):
             conns = [c for c in reader.connections if topics is None or c.topic in topics]
@@ -172,6 +179,8 @@ class Bag:
                                   count=sum(1 for m in messages if m[0] == cid)))
         kept = sorted(((t, topic_of[cid], data) for cid, t, data in messages if cid in topic_of),
                       key=lambda m: m[0])
+        if kept:
+            self._span(kept[0][0], kept[-1][0])
         detail = '; '.join(problems) if problems else 'no summary'
         self.problems.append(f'{path}: not a complete MCAP file ({reason}); read the '
                              f'{len(kept)} messages before the damage [{detail}]')

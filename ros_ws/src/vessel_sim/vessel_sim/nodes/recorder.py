@@ -1,7 +1,7 @@
 """Recorder node: every (or the selected) topic of the graph into a rosbag2 MCAP bag directory.
 
     ros2 run vessel_sim recorder --ros-args -p output:=runs/x/bag [-p topics:="[/rov/odom]"]
-        [-p regex:='^/rov/'] [-p types:="['/rov/odom=nav_msgs/msg/Odometry']"]
+        [-p regex:='^/rov/'] [-p all:=true] [-p types:="['/rov/odom=nav_msgs/msg/Odometry']"]
         [-p max_bag_size:=0] [-p max_bag_duration:=0.0] [-p compression:=zstd]
 
 Subscriptions are generic and raw (serialized CDR goes straight to the file, nothing decoded).
@@ -49,6 +49,7 @@ class Recorder(Node):
             raise ParameterError('output', output, 'a directory path')
         self.topics = list(self.declare_parameter(
             'topics', Parameter.Type.STRING_ARRAY).value or [])
+        self.record_all = self.declare_parameter('all', False).value
         self.regex = self._regex('regex', '')
         self.exclude = self._regex('exclude', DEFAULT_EXCLUDE)
         types = self.declare_parameter('types', Parameter.Type.STRING_ARRAY).value or []
@@ -91,7 +92,7 @@ class Recorder(Node):
     def selected(self, name):
         if self.exclude is not None and self.exclude.search(name) and name not in self.topics:
             return False
-        if not self.topics and self.regex is None:
+        if self.record_all or (not self.topics and self.regex is None and not self.pre):
             return '/_' not in name          # all topics, hidden ones excepted
         if name in self.topics or name in self.pre:
             return True

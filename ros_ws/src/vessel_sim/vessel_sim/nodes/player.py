@@ -1,0 +1,214 @@
+"""Player node: republish a bag onto its topics at the recorded timing, with /clock from bag time.
+
+    ros2 run vessel_sim player BAG [--rate 2.0] [--start-offset S] [--duration S]
+        [--topics /a /b] [--regex RE] [--exclude RE] [--remap /a:=/b ...] [--loop]
+        [--start-paused] [--clock-rate HZ] [--delay S] [--wait-for TOPIC ...]
+
+BAG is a bag directory or an .mcap file, written by this project's recorder or by any other
+rosbag2-compatible tool (rosbag2, rosbags, mcap-ros2). Messages are republished as recorded
+(serialized bytes, stamps untouched), in log-time order, with QoS adapted to the recorded offers.
+/clock: the bag's own /clock messages when it has them, else ticks at --clock-rate Hz (default
+100) on exact multiples of the period. Pause/resume: services ~/set_paused (std_srvs/SetBool),
+~/pause and ~/resume (std_srvs/Trigger). A truncated or damaged bag is reported (one line per
+problem, naming the file) and what can be read is still played; the exit code is then 1.
+"""
+import argparse
+import sys
+import time
+
+import rclpy
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.utilities import remove_ros_args
+from rosgraph_msgs.msg import Clock
+from std_srvs.srv import SetBool, Trigger
+
+from ..bag.playback import PlaybackClock, parse_remaps, schedule, select_topics
+from ..bag.reader import Bag, BagReadError
+from .common import CLOCK_QOS
+from .recorder import message_class
+
+PROG = 'player'
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(prog=PROG, description='Play a rosbag2 MCAP bag.')
+    p.add_argument('bag')
+    p.add_argument('--rate', type=float, default=1.0, help='playback rate factor (> 0)')
+    p.add_argument('--start-offset', type=float, default=0.0, help='[s] after the bag start')
+    p.add_argument('--duration', type=float, default=None, help='[s] of bag time to play')
+    p.add_argument('--topics', nargs='+', default=None, help='play only these topics')
+    p.add_argument('--regex', default=None, help='play topics matching this expression')
+    p.add_argument('--exclude', default=None, help='leave out topics matching this expression')
+    p.add_argument('--remap', nargs='+', default=[], help='FROM:=TO topic renames')
+    p.add_argument('--loop', action='store_true')
+    p.add_argument('--start-paused', action='store_true')
+    p.add_argument('--clock-rate', type=float, default=100.0,
+                   help='[Hz] of generated /clock when the bag has none (0: no /clock)')
+    p.add_argument('--delay', type=float, default=0.0, help='[s] wall time before playing')
+    p.add_argument('--wait-for', nargs='+', default=[], metavar='TOPIC',
+                   help='wait (up to 30 s) until each of these output topics has a subscriber')
+    args = p.parse_args(argv)
+    if not args.rate > 0.0:
+        p.error(f'--rate must be > 0 (got {args.rate})')
+    if args.start_offset < 0.0 or (args.duration is not None and args.duration < 0.0):
+        p.error('--start-offset and --duration must be >= 0')
+    if args.clock_rate < 0.0:
+        p.error('--clock-rate must be >= 0')
+    try:
+        args.remap = parse_remaps(args.remap)
+    except ValueError as err:
+        p.error(str(err))
+    return args
+
+
+def publisher_qos(topic):
+    """QoS offered to subscribers, adapted to what was recorded (rosbag2's rule)."""
+    offers = topic.qos
+    reliable = not offers or all(q.get('reliability') == 'reliable' for q in offers)
+    latched = bool(offers) and all(q.get('durability') == 'transient_local' for q in offers)
+    depth = max([10] + [int(q.get('depth', 0)) for q in offers])
+    if latched:       # late joiners get every recorded sample of a latched topic
+        depth = max(depth, min(topic.count, 1000))
+    return QoSProfile(
+        depth=depth, history=HistoryPolicy.KEEP_LAST,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+
+
+class Player(Node):
+    def __init__(self, bag, args):
+        super().__init__('player')
+        self.bag, self.args = bag, args
+        self.pubs = {}
+        for name in select_topics(sorted(bag.topics), args.topics, args.regex, args.exclude):
+            topic = bag.topics[name]
+            try:
+                cls = message_class(topic.type)
+            except (ImportError, AttributeError, ValueError) as err:
+                self.get_logger().error(f'cannot play {name}: type {topic.type} is not '
+                                        f'installed ({err})')
+                continue
+            self.pubs[name] = self.create_publisher(cls, args.remap.get(name, name),
+                                                    publisher_qos(topic))
+        self.clock_pub = None
+        period = 0
+        if '/clock' not in self.pubs and args.clock_rate > 0.0:
+            self.clock_pub = self.create_publisher(Clock, '/clock', CLOCK_QOS)
+            period = int(round(1e9 / args.clock_rate))
+        self.clock_period_ns = period
+        self.create_service(SetBool, '~/set_paused', self._set_paused)
+        self.create_service(Trigger, '~/pause', lambda req, res: self._trigger(True, res))
+        self.create_service(Trigger, '~/resume', lambda req, res: self._trigger(False, res))
+        self.timeline = None
+        self.paused_request = args.start_paused
+        self.played = 0
+
+    # -- pause / resume ------------------------------------------------------------------------
+    def _apply_pause(self, pause):
+        self.paused_request = pause
+        if self.timeline is not None:
+            (self.timeline.pause if pause else self.timeline.resume)(time.monotonic())
+
+    def _set_paused(self, request, response):
+        self._apply_pause(bool(request.data))
+        response.success, response.message = True, 'paused' if request.data else 'playing'
+        return response
+
+    def _trigger(self, pause, response):
+        self._apply_pause(pause)
+        response.success, response.message = True, 'paused' if pause else 'playing'
+        return response
+
+    # -- playback ------------------------------------------------------------------------------
+    def wait_for_subscribers(self, executor, topics, timeout=30.0):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if all(self.count_subscribers(t) > 0 for t in topics):
+                return True
+            executor.spin_once(timeout_sec=0.05)
+        return False
+
+    def play(self, executor):
+        bag, args = self.bag, self.args
+        if not self.pubs or bag.start_ns is None:
+            self.get_logger().warning('nothing to play')
+            return
+        start = bag.start_ns + int(round(args.start_offset * 1e9))
+        stop = bag.end_ns if args.duration is None else \
+            min(bag.end_ns, start + int(round(args.duration * 1e9)))
+        if args.delay > 0.0:
+            self._idle(executor, time.monotonic() + args.delay)
+        self.timeline = PlaybackClock(args.rate, start, time.monotonic(),
+                                      paused=self.paused_request)
+        clock_msg = Clock()
+        while rclpy.ok():
+            for t_ns, topic, data in schedule(bag.messages(list(self.pubs)), start, stop,
+                                              self.clock_period_ns):
+                self._wait_until(executor, t_ns)
+                if topic is None:
+                    clock_msg.clock.sec, clock_msg.clock.nanosec = divmod(t_ns, 1_000_000_000)
+                    self.clock_pub.publish(clock_msg)
+                else:
+                    self.pubs[topic].publish(data)
+                    self.played += 1
+            if not args.loop:
+                break
+            self.timeline.restart(start, time.monotonic())
+
+    def _idle(self, executor, until):
+        while time.monotonic() < until:
+            executor.spin_once(timeout_sec=min(0.05, max(0.0, until - time.monotonic())))
+
+    def _wait_until(self, executor, t_ns):
+        while True:
+            due = self.timeline.wall_due(t_ns)
+            if due is None:                         # paused
+                executor.spin_once(timeout_sec=0.05)
+                continue
+            remaining = due - time.monotonic()
+            if remaining <= 0.0:
+                if self.played % 200 == 0:          # keep services responsive under load
+                    executor.spin_once(timeout_sec=0.0)
+                return
+            executor.spin_once(timeout_sec=min(remaining, 0.05))
+
+
+def main(argv=None):
+    argv = sys.argv if argv is None else argv
+    args = parse_args(remove_ros_args(argv)[1:])
+    try:
+        bag = Bag(args.bag)
+    except BagReadError as err:
+        print(f'{PROG}: {err}', file=sys.stderr)
+        sys.exit(1)
+    for problem in bag.problems:
+        print(f'{PROG}: {problem}', file=sys.stderr)
+    reported = len(bag.problems)
+    rclpy.init(args=argv)
+    node, code = None, 0
+    try:
+        node = Player(bag, args)
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        if args.wait_for and not node.wait_for_subscribers(executor, args.wait_for):
+            print(f'{PROG}: no subscriber on {" ".join(args.wait_for)} after 30 s; playing',
+                  file=sys.stderr)
+        node.play(executor)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        for problem in bag.problems[reported:]:    # found while playing
+            print(f'{PROG}: {problem}', file=sys.stderr)
+        if bag.problems:
+            code = 1
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.try_shutdown()
+    sys.exit(code)
+
+
+if __name__ == '__main__':
+    main()
