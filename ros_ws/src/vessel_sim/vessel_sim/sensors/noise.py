@@ -28,6 +28,12 @@ from scipy.linalg import expm
 from ..models.base import ParameterError
 
 
+def _same_step(dt, cached):
+    """Sample intervals equal to rounding (k * period - (k - 1) * period varies in the last
+    bits): reuse the discretisation instead of recomputing it every sample."""
+    return cached is not None and abs(dt - cached) <= 1e-9 * cached
+
+
 class SecondOrderLag:
     """Unit-gain second-order low-pass per axis, starting at rest at its first input."""
 
@@ -39,7 +45,7 @@ class SecondOrderLag:
         self._ad = self._bd = None
 
     def _coefficients(self, dt):
-        if dt != self._dt:
+        if not _same_step(dt, self._dt):
             a = np.zeros((3, 3))
             a[0, 1] = 1.0
             a[1, 0] = -self.wn ** 2
@@ -87,7 +93,7 @@ class NoiseChannel:
         return sigma * sigma + self.quantum * self.quantum / 12.0
 
     def _walk_coefficients(self, dt):
-        if dt != self._walk_dt:
+        if not _same_step(dt, self._walk_dt):
             if math.isfinite(self.bias_tau):
                 self._phi = math.exp(-dt / self.bias_tau)
                 var = -self.bias_walk ** 2 * self.bias_tau / 2.0 \
