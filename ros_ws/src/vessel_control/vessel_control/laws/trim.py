@@ -1,0 +1,131 @@
+"""Automatic trim by model comparison, Drurey (1975) section IV (submarine.md section 6). No ROS.
+
+A linear heave/pitch reference model, in trim by construction, is driven by the ACTUAL plane
+angles. While the boat needs a steady plane angle to hold depth and pitch, the model accelerates and
+the plant does not: e_w = w_model - w_plant and e_q = q_model - q_plant measure the weight and the
+fore/aft trim error. During a depth change both accelerate alike and no error appears.
+
+Logic (L2377-2423, L617-630): one fixed-rate on-off pump; dead zones DZ_w, DZ_q; weight first
+(auxiliary <-> sea), then trim (forward <-> after). A heavy boat holds depth with positive fairwater
+(upward lift), so the in-trim model rises (w_model < 0): e_w < -DZ_w -> HEAVY (auxiliary to sea).
+A bow-heavy boat needs a bow-up plane moment, so the model pitches up: e_q > DZ_q -> HEAVY_FORWARD
+(forward to after trim). Disengaged in turns (L2399-2413): the 2-DOF model misreads the turn's
+squat; while disengaged the model follows the measured w, q and it re-engages `reengage_delay`
+after the turn. An ordered weight (kg, heavy +) is a constant downward force in the model's W
+equation (L2458-2477), with its own dead zone. `act` False = advise only (passive override,
+L2324-2333): the line-up is reported but the pump is not run.
+
+Choices beyond the thesis (documented in params and README): the reference model uses the
+corrected U (m' + Z'q) term and, by default, the hydrostatic pitch stiffness driven by the measured
+pitch (`hydrostatic`), so that a depth change with its pitch excursion starts no pump.
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from vessel_sim.models.base import ParameterError
+
+from .heave_pitch_model import heave_pitch_model
+
+FT = 0.3048
+IN_TRIM, HEAVY, LIGHT, HEAVY_FORWARD, LIGHT_FORWARD, DISENGAGED = range(6)
+# TrimStatus mode -> BallastCommand line-up (the numbering is the same by design)
+LINEUP_FOR_MODE = {IN_TRIM: 0, HEAVY: 1, LIGHT: 2, HEAVY_FORWARD: 3, LIGHT_FORWARD: 4,
+                   DISENGAGED: 0}
+MODE_NAMES = {IN_TRIM: 'in trim', HEAVY: 'heavy', LIGHT: 'light', HEAVY_FORWARD: 'heavy forward',
+              LIGHT_FORWARD: 'light forward', DISENGAGED: 'disengaged'}
+
+
+@dataclass
+class TrimDecision:
+    mode: int
+    advised_lineup: int
+    lineup: int            # what the pump is ordered to do (0 unless acting)
+    heave_velocity_error: float
+    pitch_rate_error: float
+
+
+def _nonneg(name, value):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
+            or value < 0.0:
+        raise ParameterError(name, value, '>= 0')
+    return float(value)
+
+
+class TrimController:
+    def __init__(self, params, deadzone_w=0.08 * FT, deadzone_q=0.0008, ordered_weight=0.0,
+                 deadzone_w_ordered=0.02 * FT, act=False, hydrostatic=True,
+                 zq_term='corrected', turn_rudder=math.radians(2.0),
+                 turn_yaw_rate=math.radians(0.2), reengage_delay=20.0, min_speed=0.5):
+        self.params = params
+        self.deadzone_w = _nonneg('deadzone_w', deadzone_w)
+        self.deadzone_q = _nonneg('deadzone_q', deadzone_q)
+        self.deadzone_w_ordered = _nonneg('deadzone_w_ordered', deadzone_w_ordered)
+        if isinstance(ordered_weight, bool) or not isinstance(ordered_weight, (int, float)) \
+                or not math.isfinite(ordered_weight):
+            raise ParameterError('ordered_weight', ordered_weight, 'a finite mass [kg]')
+        self.ordered_weight = float(ordered_weight)
+        self.act = bool(act)
+        self.hydrostatic = bool(hydrostatic)
+        self.zq_term = zq_term
+        self.turn_rudder = _nonneg('turn_rudder', turn_rudder)
+        self.turn_yaw_rate = _nonneg('turn_yaw_rate', turn_yaw_rate)
+        self.reengage_delay = _nonneg('reengage_delay', reengage_delay)
+        self.min_speed = _nonneg('min_speed', min_speed)
+        self.g = float(params.get('gravity', 9.80665))
+        heave_pitch_model(params, 1.0, zq_term=zq_term)   # validate the parameters now
+        self.state = None           # reference model [w_model, q_model]
+        self.mode = IN_TRIM
+        self._turn_clear_since = None
+
+    def _derivative(self, model, state, planes, pitch):
+        rate = model.A2 @ state + model.B2 @ planes
+        if self.hydrostatic:
+            rate = rate + model.hydrostatic * pitch
+        return rate + model.heave_force_gain * self.ordered_weight * self.g
+
+    def update(self, dt, t, stern, fairwater, w, q, pitch, speed, rudder=0.0, yaw_rate=0.0):
+        values = (dt, t, stern, fairwater, w, q, pitch, speed, rudder, yaw_rate)
+        if not all(math.isfinite(v) for v in values):
+            raise ValueError('non-finite trim controller input')
+        if self.state is None:
+            self.state = np.array([w, q], dtype=float)
+        in_turn = abs(rudder) > self.turn_rudder or abs(yaw_rate) > self.turn_yaw_rate
+        if in_turn:
+            self._turn_clear_since = None
+        elif self._turn_clear_since is None and self.mode == DISENGAGED:
+            self._turn_clear_since = t
+        disengaged = in_turn or (self.mode == DISENGAGED and
+                                 t - self._turn_clear_since < self.reengage_delay)
+        if disengaged:
+            self.state = np.array([w, q], dtype=float)
+            self.mode = DISENGAGED
+            return TrimDecision(DISENGAGED, 0, 0, 0.0, 0.0)
+
+        model = heave_pitch_model(self.params, max(speed, self.min_speed), full=False,
+                                  zq_term=self.zq_term)
+        planes = np.array([stern, fairwater])
+        s = self.state                       # classical RK4 of the linear reference model
+        k1 = self._derivative(model, s, planes, pitch)
+        k2 = self._derivative(model, s + 0.5 * dt * k1, planes, pitch)
+        k3 = self._derivative(model, s + 0.5 * dt * k2, planes, pitch)
+        k4 = self._derivative(model, s + dt * k3, planes, pitch)
+        self.state = s + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+        e_w = float(self.state[0] - w)
+        e_q = float(self.state[1] - q)
+        dz_w = self.deadzone_w_ordered if self.ordered_weight != 0.0 else self.deadzone_w
+        if e_w < -dz_w:
+            mode = HEAVY
+        elif e_w > dz_w:
+            mode = LIGHT
+        elif e_q > self.deadzone_q:
+            mode = HEAVY_FORWARD
+        elif e_q < -self.deadzone_q:
+            mode = LIGHT_FORWARD
+        else:
+            mode = IN_TRIM
+        self.mode = mode
+        advised = LINEUP_FOR_MODE[mode]
+        return TrimDecision(mode, advised, advised if self.act else 0, e_w, e_q)
