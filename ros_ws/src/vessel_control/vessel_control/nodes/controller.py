@@ -4,8 +4,9 @@ Protocol (DESIGN.md section 5):
 - The plant publishes the sensor samples of step k (stamped t_k), then `/clock` = t_k, and in
   lockstep mode waits for the commands it listed in `lockstep_topics` with a stamp >= t_k.
 - A controller computes on `/clock` ticks that fall on its own period (`rate` parameter, sim time):
-  it first takes every message already delivered (so it sees all samples of step k), then calls
-  `step(t)`, which publishes commands stamped t. Chained controllers (station keeping ->
+  it first takes every message already delivered (so it sees all samples of step k), hands them
+  to their handlers in (stamp, subscription order) order — never in arrival order, which varies
+  from run to run — then calls `step(t)`, which publishes commands stamped t. Chained controllers (station keeping ->
   allocator) republish at once with the stamp of the command they react to.
 - A repeated `/clock` for a tick already served republishes the last commands unchanged: the
   plant sends such a nudge when it waited too long, so a message lost at start-up cannot stall a
@@ -75,18 +76,29 @@ class ControllerNode(Node):
         self.period_ns = int(round(1e9 / self.rate))
         self.diag = Diagnostics(self, hardware_id=name)
         self._callbacks_run = 0
+        self._handlers, self._inbox, self._arrivals = [], [], 0
         self._pending_tick = None
         self._last_tick = None
         self.create_subscription(Clock, '/clock', self._on_clock, CLOCK_QOS)
 
-    # -- subscriptions that count as "delivered data" -----------------------------------------
+    # -- subscriptions: buffered, handed over at the tick in a reproducible order -------------
     def subscribe(self, msg_type, topic, callback, qos=None):
         from vessel_sim.nodes.common import RELIABLE
+        index = len(self._handlers)
+        self._handlers.append(callback)
 
-        def counted(msg):
+        def deferred(msg):
             self._callbacks_run += 1
-            callback(msg)
-        return self.create_subscription(msg_type, topic, counted, qos or RELIABLE)
+            self._arrivals += 1
+            header = getattr(msg, 'header', None)
+            stamp = stamp_ns(header.stamp) if header is not None else 0
+            self._inbox.append((stamp, index, self._arrivals, msg))
+        return self.create_subscription(msg_type, topic, deferred, qos or RELIABLE)
+
+    def _deliver(self):
+        inbox, self._inbox = sorted(self._inbox, key=lambda item: item[:3]), []
+        for _, index, _, msg in inbox:
+            self._handlers[index](msg)
 
     def _on_clock(self, msg):
         self._callbacks_run += 1
@@ -103,7 +115,7 @@ class ControllerNode(Node):
         raise NotImplementedError
 
     def republish(self):
-        """Publish the last commands again (lockstep nudge). Default: recompute is not done."""
+        """Publish the last commands again (the plant's lockstep nudge). Subclasses override."""
 
     def spin(self):
         executor = SingleThreadedExecutor()
@@ -119,6 +131,7 @@ class ControllerNode(Node):
                 if self._callbacks_run == before:
                     break
             t_ns, self._pending_tick = self._pending_tick, None
+            self._deliver()
             if t_ns == self._last_tick:
                 self.republish()
             else:

@@ -1,1 +1,0 @@
-"""Metrics of recorded runs, per vessel (plain Python, no ROS)."""

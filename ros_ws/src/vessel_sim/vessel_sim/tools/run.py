@@ -84,6 +84,26 @@ def publish_setpoints(node, scenario, ns):
     return pubs
 
 
+def controller_topics(node, ns, names, timeout=20.0):
+    """Topics published by the controller nodes, once they are all up."""
+    import rclpy
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        rclpy.spin_once(node, timeout_sec=0.1)
+        up = set(node.get_node_names_and_namespaces())
+        if all((n, ns) in up for n in names):
+            break
+    topics = set()
+    for n in names:
+        try:
+            for topic, _ in node.get_publisher_names_and_types_by_node(n, ns):
+                if topic not in ('/rosout', '/parameter_events', '/diagnostics'):
+                    topics.add(topic)
+        except Exception:   # node not (yet) in the graph: the plant's lockstep wait covers it
+            pass
+    return sorted(topics)
+
+
 def wait_for_recorder(node, topics, timeout=20.0):
     """Until the recorder subscribes to each of `topics` (so nothing is missed at start)."""
     import rclpy
@@ -116,7 +136,8 @@ def run(scenario, out_dir):
             graph.start(f"{i}_{n['executable']}", n['package'], n['executable'],
                         ros_args(ns, node_parameters(scenario, n)))
         pubs = publish_setpoints(node, scenario, ns)
-        missing = wait_for_recorder(node, list(pubs))
+        names = [n.get('name') or n['executable'] for n in scenario['nodes']]
+        missing = wait_for_recorder(node, list(pubs) + controller_topics(node, ns, names))
         if missing:
             print(f'warning: recorder not subscribed to {missing}', file=sys.stderr)
         params = plant_parameters(scenario)

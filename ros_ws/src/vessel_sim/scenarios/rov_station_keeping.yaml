@@ -1,0 +1,29 @@
+description: ROV holds position and heading at 5 m depth, 10 m above the seabed, against a 0.3 m/s cross current (120 s, lockstep)
+vessel: rov
+duration: 120.0
+mode: lockstep
+seed: 1
+control_rate: 10.0
+lockstep_topics: [cmd/thrusters]
+initial: {north: 0.0, east: 0.0, down: 5.0, heading: 0.0}
+environment:
+  # heading north, the water flows towards the east: a pure cross current
+  current: {speed: 0.3, direction: 1.5707963}
+  seabed_depth: 15.0
+  # a quay wall 20 m ahead, facing the vehicle (for the forward range sonar)
+  walls: [{north: 20.0, east: 0.0, normal_heading: 3.1415927}]
+nodes:
+  - {package: vessel_control, executable: station_keeping}
+  - {package: vessel_control, executable: thrust_allocator}
+setpoints:
+  # hold the start point at 5 m depth, heading north (ENU yaw +90 deg)
+  - t: 0.0
+    topic: setpoint/pose
+    type: geometry_msgs/msg/PoseStamped
+    fields:
+      header: {frame_id: odom}
+      pose:
+        position: {x: 0.0, y: 0.0, z: -5.0}
+        orientation: {x: 0.0, y: 0.0, z: 0.7071067811865476, w: 0.7071067811865476}
+metrics: vessel_sim.metrics.rov:station_keeping
+plots: vessel_sim.plots.rov:station_keeping

@@ -1,0 +1,73 @@
+"""ROV station-keeping measures from a run's time series (no ROS).
+
+Errors are TRUE errors (from `odom`, ground truth) against the scenario's last pose setpoint,
+evaluated after `settle_time` (default 30 s): position error = 3-D distance, heading error
+wrapped to +-180 deg. Thrust use from `actuators` (produced thrusts); time saturated = share of
+samples with any thruster at (within 1 % of) its limit or flagged saturated.
+"""
+import math
+
+import numpy as np
+
+from ..config import load_vessel_config
+
+
+def setpoint_from_scenario(scenario):
+    """(east, north, up, heading [rad]) of the last setpoint/pose in the scenario (ENU pose)."""
+    sps = [s for s in scenario.get('setpoints', []) if s['topic'].endswith('setpoint/pose')]
+    if not sps:
+        return None
+    pose = sps[-1]['fields'].get('pose', {})
+    p, q = pose.get('position', {}), pose.get('orientation', {})
+    qx, qy, qz = (q.get(k, 0.0) for k in ('x', 'y', 'z'))
+    qw = q.get('w', 1.0)
+    yaw_enu = math.atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
+    heading = (math.pi / 2.0 - yaw_enu) % (2.0 * math.pi)
+    return p.get('x', 0.0), p.get('y', 0.0), p.get('z', 0.0), heading
+
+
+def heading_from_odom(o):
+    qx, qy, qz, qw = (o[f'pose.pose.orientation.{k}'] for k in 'xyzw')
+    yaw_enu = np.arctan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
+    return np.mod(np.pi / 2.0 - yaw_enu, 2.0 * np.pi)
+
+
+def station_keeping(series, scenario, settle_time=30.0):
+    ns = scenario.get('namespace') or '/' + scenario['vessel']
+    odom = series[f'{ns}/odom']
+    east0, north0, up0, heading0 = setpoint_from_scenario(scenario)
+    after = odom['t'] >= settle_time
+    de = odom['pose.pose.position.x'][after] - east0
+    dn = odom['pose.pose.position.y'][after] - north0
+    du = odom['pose.pose.position.z'][after] - up0
+    pos = np.sqrt(de ** 2 + dn ** 2 + du ** 2)
+    hdg = np.degrees(np.abs((heading_from_odom(odom)[after] - heading0 + np.pi) % (2 * np.pi)
+                            - np.pi))
+    out = {
+        'settle_time_s': settle_time,
+        'position_error_rms_m': _r(np.sqrt(np.mean(pos ** 2))),
+        'position_error_max_m': _r(pos.max()),
+        'horizontal_error_max_m': _r(np.sqrt(de ** 2 + dn ** 2).max()),
+        'depth_error_max_m': _r(np.abs(du).max()),
+        'heading_error_rms_deg': _r(np.sqrt(np.mean(hdg ** 2))),
+        'heading_error_max_deg': _r(hdg.max()),
+    }
+    act = series.get(f'{ns}/actuators')
+    if act is not None:
+        thrusts = np.array([act[k] for k in sorted(act) if k.startswith('thruster_thrust.')])
+        flags = np.array([act[k] for k in sorted(act) if k.startswith('thruster_saturated.')])
+        model = load_vessel_config('rov', overrides={f'model.{k}': v for k, v in
+                                                      (scenario.get('model') or {}).items()})['model']
+        at_limit = (thrusts >= 0.99 * model['thrust_forward_max']) | \
+            (thrusts <= -0.99 * model['thrust_reverse_max'])
+        saturated = np.any(at_limit, axis=0) | (np.any(flags > 0.5, axis=0) if flags.size else False)
+        out.update({
+            'thrust_mean_abs_n': [_r(v) for v in np.mean(np.abs(thrusts), axis=1)],
+            'thrust_max_abs_n': [_r(v) for v in np.max(np.abs(thrusts), axis=1)],
+            'time_saturated_fraction': _r(float(np.mean(saturated))),
+        })
+    return out
+
+
+def _r(v):
+    return round(float(v), 4)
