@@ -24,8 +24,7 @@ def build(model_overrides=None, environment=None, seed=1):
 
 
 def run(mode, duration, initial=None, setpoint=(11.5 * FT, 0.0, 0.0), environment=None,
-        seed=1, dt=0.025, law_gains=None, model_overrides=None, forward_only=False,
-        aft_only_gain=None):
+        seed=1, dt=0.025, law_gains=None, model_overrides=None):
     """Returns dict of arrays: t, height_cg (above calm water), pitch, roll, flaps (n x 4),
     accel_up (CG vertical acceleration), accel_bow, submergence (n x 4), sensor."""
     model, env, cfg = build(model_overrides, environment, seed)
@@ -45,11 +44,6 @@ def run(mode, duration, initial=None, setpoint=(11.5 * FT, 0.0, 0.0), environmen
         imu = sensors['imu'].sample(tr, env)
         flaps = law.step(h_s, imu.orientation[0], imu.orientation[1], imu.angular_velocity,
                          imu.linear_acceleration, setpoint)
-        if forward_only:          # S7: aft flaps fixed, forward flap 5 deg/ft on the sensor
-            flaps = np.array([flaps[0], 0.0, 0.0, 0.0])
-        if aft_only_gain is not None:   # S8/S9: forward fixed, aft mid = K (h_ref - h_S) deg/ft
-            d_a = aft_only_gain * np.pi / 180 / FT * (setpoint[0] - h_s)
-            flaps = np.array([0.0, np.clip(d_a, -law.flap_limit, law.flap_limit), 0.0, 0.0])
         for f, v in zip(FLAPS, flaps):
             cmd[f][0] = v
         xd = model.derivatives(t, x, cmd, env)

@@ -10,6 +10,8 @@ Modes
   delta_F = K1 (h_ref - h_S), K1 = 5 deg/ft, h_S the sensor height;
   delta_A = K2 (theta_ref - theta), K2 = -98 deg/rad;
   delta_S = K3 (1 + 0.667 s)/(1 + 0.0667 s) (phi_ref - phi), K3 = -82 deg/rad; delta_P = -delta_S.
+- `forward_only` (S7, chapter IV.B): delta_F = K1 (h_ref - h_S), the aft flaps held at 0.
+- `aft_only` (S8, S9, chapter IV.C): delta_A = -47 deg/ft (h_ref - h_S), the other flaps at 0.
 - `platform` (project design [P]): rides a seaway by flying a height estimated from inertial
   data instead of the wave-contaminated sensor height, and damps the motion with the
   accelerometers and rate gyros:
@@ -33,12 +35,13 @@ from vessel_sim.models.base import ParameterError
 
 FT = 0.3048
 DEG = math.pi / 180.0
-MODES = ('nagara1974', 'platform')
+MODES = ('nagara1974', 'platform', 'forward_only', 'aft_only')
 
 # The thesis's gains in SI (flap rad per m of height error, per rad of attitude error).
 K1 = 5.0 * DEG / FT          # 5 deg/ft
 K2 = -98.0 * DEG             # -98 deg/rad
 K3 = -82.0 * DEG             # -82 deg/rad
+K_AFT_ONLY = -47.0 * DEG / FT      # -47 deg/ft, aft-foil-only height loop (chapter IV.C)
 LEAD_T1, LEAD_T2 = 0.667, 0.0667   # LEDLAG(0, 0.667, 0.0667): zero -1.5, pole -15 [s]
 SENSOR_ARM = 68.0 * FT       # LXH, height sensor forward of the CG
 
@@ -98,6 +101,10 @@ class FoilHeightLaw:
         if self.mode == 'nagara1974':
             d_f = K1 * (h_ref - height_sensor)
             d_a = K2 * (theta_ref - pitch)
+        elif self.mode == 'forward_only':
+            d_f, d_a, d_s = K1 * (h_ref - height_sensor), 0.0, 0.0
+        elif self.mode == 'aft_only':
+            d_f, d_a, d_s = 0.0, K_AFT_ONLY * (h_ref - height_sensor), 0.0
         else:
             d_f, d_a = self._platform(height_sensor, roll, pitch, rates, specific_force, h_ref,
                                       theta_ref)
