@@ -2,6 +2,7 @@
 No ROS imports (the runner in tools/run.py starts the processes). Format: README "Scenarios".
 """
 import copy
+import json
 import os
 
 import yaml
@@ -102,7 +103,9 @@ def ros_value(v):
     if isinstance(v, bool):
         return 'true' if v else 'false'
     if isinstance(v, (list, dict)):
-        return yaml.safe_dump(v, default_flow_style=True).strip()
+        return json.dumps(v)
+    if isinstance(v, str):   # quoted, so rcl keeps YAML/JSON text as a string
+        return "'" + v.replace("'", "''") + "'"
     return str(v)
 
 
@@ -116,9 +119,9 @@ def plant_parameters(s):
     if s.get('dt'):
         p['dt'] = float(s['dt'])
     if s['environment']:
-        p['environment'] = yaml.safe_dump(s['environment'], default_flow_style=True).strip()
+        p['environment'] = json.dumps(s['environment'])
     if s['commands']:
-        p['command_timeline'] = yaml.safe_dump(s['commands'], default_flow_style=True).strip()
+        p['command_timeline'] = json.dumps(s['commands'])
     _flatten('model.', s['model'], p)
     _flatten('sensors.', s['sensors'], p)
     _flatten('initial.', s['initial'], p)
