@@ -235,8 +235,9 @@ def _flap_metrics(series, scenario):
     return out
 
 
-def _common(st, scenario):
-    """Broaching count and foil-submergence minimum from the recorded state and the sea."""
+def foil_submergence(st, scenario):
+    """Depth of each foil centre below the local surface (n x 4, FOILS order) along a recorded
+    state, in the scenario's seeded sea (params-file environment + scenario environment)."""
     cfg = _vessel_config(scenario)
     model = HydrofoilModel(cfg['model'])
     env_cfg = dict(cfg.get('environment') or {})
@@ -248,6 +249,12 @@ def _common(st, scenario):
         x[0:3] = st['north'][i], st['east'][i], st['down'][i]
         x[3:6] = st['euler'][i]
         sub[i] = model.submergence(t, x, env)
+    return sub
+
+
+def _common(st, scenario):
+    """Broaching count and foil-submergence minimum from the recorded state and the sea."""
+    sub = foil_submergence(st, scenario)
     out_of_water = np.any(sub <= 0.0, axis=1)
     return {'broaching_count': count_broaching(out_of_water),
             'time_broached': time_true(st['t'], out_of_water),

@@ -1,0 +1,25 @@
+# Proposed extension [P] of /work/shared/models/hydrofoil.md section 6 (no thesis result to compare with).
+description: "P-W2 with the platform (ride-control) law: irregular head sea ITTC Hs = 4 ft, Tp = 5.5 s, same seed (120 s)"
+vessel: hydrofoil
+duration: 120.0
+mode: lockstep
+seed: 1
+dt: 0.025                 # the thesis's RK4 step (DELT)
+control_rate: 40.0        # controller period = the integration step
+state_rate: 40.0
+lockstep_topics: [cmd/foils]
+initial: {down: -3.5052}
+environment:
+  # ITTC (Bretschneider) head sea Hs = 4 ft, Tp = 5.5 s (upper sea state 3): 200 components over
+  # 0.3-3.0 rad/s, phases from the scenario seed
+  waves: {type: irregular, spectrum: ittc, significant_height: 1.2192, peak_period: 5.5,
+          components: 200, omega_min: 0.3, omega_max: 3.0, direction: 0.0}
+nodes:
+  - {package: vessel_control, executable: foil_height, parameters: {mode: platform}}
+setpoints:
+  - t: 0.0
+    topic: setpoint/height_pitch_roll
+    type: vessel_msgs/msg/HeightPitchRollSetpoint
+    fields: {height: 3.5052, pitch: 0.0, roll: 0.0}
+metrics: vessel_sim.metrics.hydrofoil:seaway
+plots: vessel_sim.plots.hydrofoil:seaway
