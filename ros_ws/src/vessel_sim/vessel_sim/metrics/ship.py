@@ -254,7 +254,7 @@ def spiral(series, scenario):
     rud = np.interp(t, cmd['t'], cmd['rudder'])
     rud = np.round(rud, 6)     # held order: piecewise constant
     pairs = steady_segments(t, rud, r)
-    return {'rudder_deg': [math.degrees(a) for a, _ in pairs],
+    return {'rudder_deg': [round(math.degrees(a), 3) for a, _ in pairs],
             'steady_yaw_rate_deg_s': [math.degrees(b) for _, b in pairs]}
 
 

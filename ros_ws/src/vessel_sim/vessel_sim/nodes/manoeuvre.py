@@ -1,0 +1,80 @@
+"""Manoeuvre driver: executes a standard ship manoeuvre on /clock ticks (lockstep protocol of
+vessel_control.nodes.controller).
+
+    ros2 run vessel_sim manoeuvre --ros-args -r __ns:=/ship -p manoeuvre:=zigzag \
+        -p rudder_angle:=20.0 -p check_angle:=20.0 -p first_side:=starboard
+
+Parameters: manoeuvre (turning | zigzag | spiral | reverse_spiral | crash_stop), rudder_angle,
+check_angle [deg], side (turning) / first_side (zig-zag): port | starboard, execute_time [s],
+rudder_steps [deg, ROS sign] (spiral), rate_steps [deg/s] (reverse spiral), hold [s] per step,
+rate [Hz]. Inputs: `state` (vessel_msgs/VesselState, the trial's measured track: ground truth)
+and `actuators` (the engine order in use, held through the manoeuvre except for the crash stop).
+Outputs: `cmd/control_surfaces` (rudder) and `cmd/propulsion` (ENGINE_ORDER), stamped with the
+tick. Logic: vessel_sim/manoeuvres.py; measures: vessel_sim/metrics/ship.py.
+"""
+from vessel_msgs.msg import ActuatorState, ControlSurfaces, PropulsionCommand, VesselState
+
+from vessel_control.nodes.controller import ControllerNode, main_for
+
+from ..manoeuvres import Observation, make_manoeuvre
+from .common import RELIABLE, declare_checked
+
+KINDS = ('turning', 'zigzag', 'spiral', 'reverse_spiral', 'crash_stop')
+SPIRAL_STEPS = [25.0, 15.0, 10.0, 5.0, 2.0, 0.0, -2.0, -5.0, -10.0, -15.0, -25.0,
+                -15.0, -10.0, -5.0, -2.0, 0.0, 2.0, 5.0, 10.0, 15.0, 25.0]
+
+
+class ManoeuvreDriver(ControllerNode):
+    def __init__(self):
+        super().__init__('manoeuvre', default_rate=10.0)
+        kind = declare_checked(self, 'manoeuvre', 'turning', choices=list(KINDS))
+        angle = declare_checked(self, 'rudder_angle', 35.0, low=0.0, high=35.0)
+        check = declare_checked(self, 'check_angle', angle if angle > 0 else 20.0, low=0.1,
+                                high=90.0)
+        side = declare_checked(self, 'side', 'port', choices=['port', 'starboard'])
+        first = declare_checked(self, 'first_side', 'starboard', choices=['port', 'starboard'])
+        execute = declare_checked(self, 'execute_time', 0.0, low=0.0)
+        hold = declare_checked(self, 'hold', 600.0, low=0.0, low_open=True)
+        rudder_steps = list(self.declare_parameter('rudder_steps', SPIRAL_STEPS).value)
+        rate_steps = list(self.declare_parameter(
+            'rate_steps', [0.6, 0.4, 0.2, 0.1, 0.0, -0.1, -0.2, -0.4, -0.6]).value)
+        args = {'turning': dict(rudder_deg=angle, side=side),
+                'zigzag': dict(rudder_deg=angle, check_deg=check, first_side=first),
+                'spiral': dict(rudder_steps_deg=rudder_steps, hold=hold),
+                'reverse_spiral': dict(rate_steps_deg=rate_steps, hold=hold),
+                'crash_stop': {}}[kind]
+        self.manoeuvre = make_manoeuvre(kind, execute_time=execute, **args)
+        self.state = self.engine = None
+        self.subscribe(VesselState, 'state', self._on_state)
+        self.subscribe(ActuatorState, 'actuators', self._on_actuators)
+        self.rudder_pub = self.create_publisher(ControlSurfaces, 'cmd/control_surfaces',
+                                                RELIABLE)
+        self.prop_pub = self.create_publisher(PropulsionCommand, 'cmd/propulsion', RELIABLE)
+        self.last = None
+
+    def _on_state(self, msg):
+        self.state = msg
+
+    def _on_actuators(self, msg):
+        self.engine = msg.engine_order
+
+    def step(self, t_ns):
+        if self.state is None or self.engine is None:
+            return       # nothing measured yet
+        s = self.state
+        obs = Observation(t_ns * 1e-9, s.heading, s.yaw_rate, s.surge, self.engine)
+        rudder, engine = self.manoeuvre.command(obs)
+        surfaces = ControlSurfaces(rudder=float(rudder))
+        surfaces.header.stamp = self.stamp(t_ns)
+        prop = PropulsionCommand(mode=PropulsionCommand.ENGINE_ORDER, engine_order=float(engine))
+        prop.header.stamp = self.stamp(t_ns)
+        self.last = (surfaces, prop)
+        self.republish()
+
+    def republish(self):
+        if self.last is not None:
+            self.rudder_pub.publish(self.last[0])
+            self.prop_pub.publish(self.last[1])
+
+
+main = main_for(ManoeuvreDriver)

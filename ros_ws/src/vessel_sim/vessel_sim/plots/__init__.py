@@ -1,0 +1,1 @@
+"""Plots of recorded runs, per vessel (plain Python, no ROS)."""
