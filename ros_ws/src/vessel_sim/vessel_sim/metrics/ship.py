@@ -289,3 +289,23 @@ def _degrees(m, angles, rates):
     for k in rates:
         m[k + '_deg_s'] = math.degrees(m.pop(k))
     return m
+
+
+def heading_step(series, scenario):
+    """Course change by the autopilot to the last `setpoint/heading` of the scenario: overshoot
+    beyond the new heading, time to come within 1 deg for good, final error, rudder extremes."""
+    t, _, _, h, _, _, _ = _state(series, scenario)
+    sps = [s for s in scenario.get('setpoints') or [] if s.get('topic') == 'setpoint/heading']
+    target, t_sp = float(sps[-1]['fields']['heading']), float(sps[-1]['t'])
+    err = np.degrees(np.unwrap(h - target))
+    err = (err + 180.0) % 360.0 - 180.0
+    after = t >= t_sp
+    start = err[after][0]
+    sign = -1.0 if start < 0 else 1.0           # err goes from `start` towards 0
+    overshoot = max(0.0, float(np.max(-sign * err[after])))
+    outside = np.nonzero(after & (np.abs(err) > 1.0))[0]
+    settle = (t[outside[-1]] - t_sp) if outside.size else 0.0
+    act = series[_ns(scenario) + '/actuators']
+    return {'change_deg': float(-start), 'overshoot_deg': overshoot, 'settling_time_1deg': settle,
+            'final_error_deg': float(err[-1]),
+            'max_rudder_deg': float(np.degrees(np.max(np.abs(act['surfaces.rudder']))))}

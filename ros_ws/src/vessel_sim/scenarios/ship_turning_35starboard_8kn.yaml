@@ -1,0 +1,17 @@
+# Container ship (TNO "Abel Tasman"), /work/shared/models/container_ship.md section 4.
+description: Turning circle, 35 deg starboard at 8 kn, calm (ITTC advance, transfer, tactical and steady
+  diameter; IMO check)
+vessel: ship
+duration: 5620.0
+mode: lockstep
+seed: 1
+control_rate: 2.0
+state_rate: 10.0
+lockstep_topics: [cmd/control_surfaces, cmd/propulsion]
+initial: {u: 4.1156, heading: 0.0}
+nodes:
+- package: vessel_sim
+  executable: manoeuvre
+  parameters: {manoeuvre: turning, rudder_angle: 35.0, side: starboard, execute_time: 10.0, rate: 2.0}
+metrics: vessel_sim.metrics.ship:turning
+plots: vessel_sim.plots.ship:manoeuvre

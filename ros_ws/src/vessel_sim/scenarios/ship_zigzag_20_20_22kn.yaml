@@ -1,0 +1,17 @@
+# Container ship (TNO "Abel Tasman"), /work/shared/models/container_ship.md section 4.
+description: Zig-zag 20/20 at 22 kn, starboard first (overshoots, time to execute, period; IMO check)
+vessel: ship
+duration: 750.0
+mode: lockstep
+seed: 1
+control_rate: 2.0
+state_rate: 10.0
+lockstep_topics: [cmd/control_surfaces, cmd/propulsion]
+initial: {u: 11.3178, heading: 0.0}
+nodes:
+- package: vessel_sim
+  executable: manoeuvre
+  parameters: {manoeuvre: zigzag, rudder_angle: 20.0, check_angle: 20.0, first_side: starboard, execute_time: 10.0,
+    rate: 2.0}
+metrics: vessel_sim.metrics.ship:zigzag
+plots: vessel_sim.plots.ship:manoeuvre
