@@ -17,10 +17,10 @@ import sys
 import time
 
 import rclpy
+from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.utilities import remove_ros_args
 from rosgraph_msgs.msg import Clock
 from std_srvs.srv import SetBool, Trigger
 
@@ -156,6 +156,13 @@ class Player(Node):
             if not args.loop:
                 break
             self.timeline.restart(start, time.monotonic())
+        self.flush()
+
+    def flush(self, timeout=2.0):
+        """Before exiting, let reliable subscribers acknowledge the last messages."""
+        pubs = list(self.pubs.values()) + ([self.clock_pub] if self.clock_pub else [])
+        for pub in pubs:
+            pub.wait_for_all_acked(Duration(seconds=timeout))
 
     def _idle(self, executor, until):
         while time.monotonic() < until:
@@ -175,9 +182,20 @@ class Player(Node):
             executor.spin_once(timeout_sec=min(remaining, 0.05))
 
 
+def split_ros_args(argv):
+    """(own arguments, argv for rclpy): only the --ros-args ... [--] section goes to rcl, so
+    our FROM:=TO remaps are not taken for (deprecated) global ROS remap rules."""
+    if '--ros-args' not in argv:
+        return argv[1:], argv[:1]
+    i = argv.index('--ros-args')
+    end = argv.index('--', i) if '--' in argv[i:] else len(argv)
+    return argv[1:i] + argv[end + 1:], argv[:1] + argv[i:end]
+
+
 def main(argv=None):
     argv = sys.argv if argv is None else argv
-    args = parse_args(remove_ros_args(argv)[1:])
+    own, ros_argv = split_ros_args(argv)
+    args = parse_args(own)
     try:
         bag = Bag(args.bag)
     except BagReadError as err:
@@ -186,7 +204,7 @@ def main(argv=None):
     for problem in bag.problems:
         print(f'{PROG}: {problem}', file=sys.stderr)
     reported = len(bag.problems)
-    rclpy.init(args=argv)
+    rclpy.init(args=ros_argv)
     node, code = None, 0
     try:
         node = Player(bag, args)
