@@ -97,10 +97,10 @@ class HydrofoilModel(VesselModel):
         return np.clip(flaps, -self.flap_limit, self.flap_limit)
 
     # ---- water at the craft -----------------------------------------------------------------
-    def water(self, t, x, env):
-        """NED positions of the points, their depth below the calm surface, the local wave
-        elevation (up) and the wave particle velocity in body axes."""
-        R = rotation_ned_from_body(*x[3:6])
+    def water(self, t, x, env, R=None):
+        """NED positions of the points, the local wave elevation (up) and the wave particle
+        velocity in body axes."""
+        R = rotation_ned_from_body(*x[3:6]) if R is None else R
         ned = x[0:3] + self._points @ R.T
         if env.waves is None:
             return ned, np.zeros(len(ned)), np.zeros((len(ned), 3))
@@ -114,43 +114,46 @@ class HydrofoilModel(VesselModel):
 
     # ---- dynamics ---------------------------------------------------------------------------
     def forces(self, t, x, cmd, env):
-        """Body force and moment about the CG (FRD, SI) and the foil submergences."""
-        nu = x[6:12]
-        v, w = nu[0:3], nu[3:6]
-        ned, eta, wave = self.water(t, x, env)
+        """Body force and moment about the CG (FRD, SI), foil submergences and lifts."""
+        u, v, w, p, q, r = x[6:12]
+        R = rotation_ned_from_body(*x[3:6])
+        ned, eta, wave = self.water(t, x, env, R)
         depth = ned[:, 2] + eta
         rho = env.water_density
         flaps = self.flap_angles(x, cmd)
 
-        # foils
-        rel = v + np.cross(w, self.foil_points) - wave[0:4]
-        u_r = v[0] - wave[0:4, 0]          # the listing's u_i = U: no q and r arm terms
-        alpha = self.incidence + np.arctan2(rel[:, 2], u_r)
-        wet = depth[0:4] > 0.0
-        q_dyn = 0.5 * rho * u_r ** 2 * self.foil_area * wet
+        # foils: only x and z forces; local heave velocity w + p y_i - q x_i
+        fx_, fy_, fz_ = self.foil_points.T
+        w_r = w + p * fy_ - q * fx_ - wave[0:4, 2]
+        u_r = u - wave[0:4, 0]             # the listing's u_i = U: no q and r arm terms
+        alpha = self.incidence + np.arctan2(w_r, u_r)
+        q_dyn = 0.5 * rho * u_r ** 2 * self.foil_area * (depth[0:4] > 0.0)
         lift = q_dyn * (self.cl_alpha * alpha + self.cl_delta * flaps + self.cl0)
         drag = q_dyn * (self.cd0 + self.cd_delta * flaps)
-        f_foil = np.stack([-drag + alpha * lift, np.zeros(4), -drag * alpha - lift], axis=1)
+        ffx = -drag + alpha * lift
+        ffz = -drag * alpha - lift
 
-        # struts (forward strut at the forward foil's point)
+        # struts (the forward one at the forward foil's point): x and y forces; local sway
+        # velocity v + r x_i - p z_i at the foil depth, as the listing
+        sx, sy, sz = self.strut_points.T
         strut_wave = wave[[0, 4, 5]]
         se = np.maximum(depth[[0, 4, 5]], 0.0)
-        rel_s = v + np.cross(w, self.strut_points) - strut_wave
-        u_s = v[0] - strut_wave[:, 0]
-        beta = np.arctan2(rel_s[:, 1], u_s)
+        u_s = u - strut_wave[:, 0]
+        beta = np.arctan2(v + r * sx - p * sz - strut_wave[:, 1], u_s)
         q_s = 0.5 * rho * u_s ** 2 * self.strut_chord * se
         side = q_s * self.strut_side_slope * beta
         s_drag = q_s * self.strut_cd
-        f_strut = np.stack([-s_drag - beta * side, -beta * s_drag + side, np.zeros(3)], axis=1)
-        strut_at = self.strut_points.copy()
-        strut_at[:, 2] -= self.strut_force_point * se
+        fsx = -s_drag - beta * side
+        fsy = -beta * s_drag + side
+        sz_at = sz - self.strut_force_point * se     # force point above the foil
 
-        thrust = np.array([self.thrust, 0.0, 0.0])
-        R = rotation_ned_from_body(*x[3:6])
-        gravity = self.mass * env.gravity * R[2, :]      # R.T @ (0, 0, g)
-        force = f_foil.sum(axis=0) + f_strut.sum(axis=0) + thrust + gravity
-        moment = np.cross(self.foil_points, f_foil).sum(axis=0) \
-            + np.cross(strut_at, f_strut).sum(axis=0) + np.cross(self.thrust_point, thrust)
+        gravity = self.mass * env.gravity * R[2, :]      # R.T @ (0, 0, m g)
+        force = np.array([ffx.sum() + fsx.sum() + self.thrust, fsy.sum(), ffz.sum()]) + gravity
+        # sum of r_i x F_i: foils (Fx, 0, Fz), struts (Fx, Fy, 0), thrust (T, 0, 0) at y = 0
+        moment = np.array([
+            (fy_ * ffz).sum() - (sz_at * fsy).sum(),
+            (fz_ * ffx - fx_ * ffz).sum() + (sz_at * fsx).sum() + self.thrust_point[2] * self.thrust,
+            -(fy_ * ffx).sum() + (sx * fsy - sy * fsx).sum()])
         return force, moment, depth[0:4], lift
 
     def derivatives(self, t, x, cmd, env):
