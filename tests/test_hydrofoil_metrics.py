@@ -91,7 +91,10 @@ def test_height_step_entry_point():
     t = np.arange(0.0, 10.0, 0.01)
     h = (9.5 + 2.0 * (1 - np.exp(-t / 0.5))) * FT
     flap = np.where(t < 0.6, 5 * math.pi / 180, 0.0)
-    m = hm.height_step(_series(t, -h, flap_forward=flap), _scenario(11.5))
+    series = _series(t, -h, flap_forward=flap)
+    series['/hydrofoil/height'] = {'t': t[::4], 'range': h[::4] + 0.1 * FT}    # 0.1 ft offset
+    m = hm.height_step(series, _scenario(11.5))
+    assert m['sensor_height_steady_offset'] == pytest.approx(0.1 * FT, abs=1e-6)
     assert m['height_step_ft'] == pytest.approx(2.0)
     assert m['height_rise_time'] == pytest.approx(0.5 * math.log(9.0), rel=1e-2)
     assert m['height_overshoot_pct'] == 0.0

@@ -107,12 +107,16 @@ def count_broaching(out_of_water):
 
 # ---- scenario entry points ----------------------------------------------------------------------
 def height_step(series, scenario):
-    """S1, S2, S7, S8, S9: CG height response to the height setpoint (ft also given)."""
+    """S1, S2, S7, S8, S9: CG height (and sensor height) response to the height setpoint."""
     st = _state(series, scenario)
     h = -st['down']
     ref = _setpoint(scenario, 'height', st['t'][-1], h[0])
     out = _prefixed('height_', response(st['t'], h, h[0], ref))
     out['height_step_ft'] = (ref - h[0]) / 0.3048
+    sensor = series.get(_ns(scenario) + '/height')
+    if sensor and len(sensor.get('range', ())) > 1:    # the thesis plots the sensor height h_S
+        hs = np.asarray(sensor['range'], float)
+        out.update(_prefixed('sensor_height_', response(sensor['t'], hs, hs[0], ref)))
     return dict(out, **_flap_metrics(series, scenario), **_common(st, scenario))
 
 
