@@ -43,7 +43,11 @@ class Simulation:
     def from_config(cls, vessel, seed=0, overrides=None, initial=None, environment=None, dt=None,
                     params_file=None):
         cfg = load_vessel_config(vessel, params_file, overrides)
-        model = model_class(vessel)(cfg.get('model') or {})
+        try:
+            model = model_class(vessel)(cfg.get('model') or {})
+        except ParameterError as e:   # name it as the user writes it: model.<key>
+            raise ParameterError(e.name if e.name.startswith('model.') else f'model.{e.name}',
+                                 e.value, e.allowed) from None
         env_cfg = dict(cfg.get('environment') or {})
         env_cfg.update(environment or {})
         env = Environment(env_cfg, seed=seed)

@@ -108,9 +108,13 @@ class Diagnostics:
         self.last_message[name] = message
         self.levels[name] = level
         if new or self.counts[name] <= 3:
-            log = self.node.get_logger().error if level >= DiagnosticStatus.ERROR \
-                else self.node.get_logger().warning
-            log(f'{name}: {message}')
+            # rclpy ties a severity to each call site: one call per level
+            if level >= DiagnosticStatus.ERROR:
+                self.node.get_logger().error(f'{name}: {message}')
+            elif level == DiagnosticStatus.WARN:
+                self.node.get_logger().warning(f'{name}: {message}')
+            else:
+                self.node.get_logger().info(f'{name}: {message}')
         if new:
             self.publish(stamp)
 
