@@ -170,3 +170,37 @@ model:
 initial:
   down: 500 ft                   # the thesis measures depth from the start point; 500 ft keeps
   u: 25.33 ft/s                  #   the boat clear of the surface for the 240 ft free rise runs
+
+# Sensors (submarine.md section 9): the thesis describes no sensor noise or dynamics; its laws use
+# depth, pitch, heave velocity (or depth rate), pitch rate, speed, plane angles and tank levels.
+# The figures below are [choice]s of a modern fit, small enough that the trim controller's
+# 0.02-0.08 ft/s and 0.0008 rad/s dead zones stay meaningful. Plane angles and tank contents are
+# the `actuators` topic (plane-angle indicators and tank-level gauges, exact).
+sensors:
+  pressure:                      # hull depth gauge at the CG
+    type: pressure
+    topic: pressure
+    frame_id: pressure_link
+    rate: 10.0
+    position: [0.0, 0.0, 0.0]
+    full_scale: 1500 psi         # ~1,050 m: beyond any depth of these manoeuvres [choice]
+    sigma: 20.0                  # [Pa] ~2 mm of water, white [choice]
+  imu:                           # vertical gyro + rate gyros + accelerometer, at the CG
+    type: imu
+    topic: imu/data
+    frame_id: imu_link
+    rate: 10.0
+    position: [0.0, 0.0, 0.0]
+    gyro: {sigma: 5.0e-5}                    # [rad/s] navigation-grade rate gyro [choice]
+    accelerometer: {sigma: 1.0e-3}           # [m/s^2] [choice]
+    attitude: {source: vertical_gyro, sigma: 1.0e-4}   # [rad] (0.006 deg) [choice]
+    heading: {sigma: 1.0e-3}                 # gyro compass [rad] [choice]
+  dvl:                           # electromagnetic speed log: surge through the water
+    type: dvl
+    topic: dvl
+    frame_id: dvl_link
+    rate: 10.0
+    position: [0.0, 0.0, 0.0]
+    mode: water
+    axes: x
+    velocity: {sigma: 0.01}      # [m/s] [choice]
