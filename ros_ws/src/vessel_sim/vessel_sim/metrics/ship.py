@@ -115,7 +115,7 @@ def zigzag_measures(t, north, east, heading, execute_time, check_angle, first_si
             break
         executes.append((te, ie, sign))
         sign, start = -sign, ie
-    out = {'executes': [te - execute_time for te, _, _ in executes]}
+    out = {"executes": [float(te - execute_time) for te, _, _ in executes]}
     overshoots = []
     for k, (te, ie, sg) in enumerate(executes):
         end = executes[k + 1][1] if k + 1 < len(executes) else len(t)
