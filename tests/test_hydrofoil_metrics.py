@@ -15,7 +15,7 @@ def test_first_order_response():
     y = 3.0 + 2.0 * (1.0 - np.exp(-t / tau))
     r = hm.response(t, y, 3.0, 5.0)
     assert r['rise_time'] == pytest.approx(tau * math.log(9.0), rel=1e-3)
-    assert r['overshoot_pct'] == 0.0
+    assert r['overshoot_pct'] == pytest.approx(0.0, abs=1e-6)
     assert r['settling_time'] == pytest.approx(tau * math.log(50.0), rel=1e-3)
     assert r['steady_offset'] == pytest.approx(0.0, abs=1e-6)
 
@@ -34,13 +34,16 @@ def test_second_order_overshoot_and_downward_step():
     assert 2.0 < r['settling_time'] < 4.0 / (zeta * wn) + 0.5
 
 
-def test_not_settled_is_nan_and_offset_measured():
+def test_offset_measured_and_still_moving_is_nan():
     t = np.linspace(0.0, 10.0, 1001)
-    y = np.minimum(t / 5.0, 1.0) * 0.9      # stops at 90 % of the step
+    y = np.minimum(t / 5.0, 1.0) * 0.9      # stops at 90 % of the commanded step at t = 5
     r = hm.response(t, y, 0.0, 1.0)
-    assert math.isnan(r['settling_time'])
     assert r['steady_offset'] == pytest.approx(-0.1, abs=1e-9)
-    assert r['rise_time'] == pytest.approx(5.0 - 0.1 / 0.9 * 5.0, rel=1e-6)   # s: 0.1 -> 0.9
+    assert r['rise_time'] == pytest.approx(0.8 * 5.0, rel=1e-6)         # 10 % -> 90 % of 0.9
+    assert r['settling_time'] == pytest.approx(0.98 * 5.0, abs=0.011)
+    assert r['overshoot_pct'] == 0.0
+    ramp = hm.response(t, 0.1 * t, 0.0, 2.0)     # never stops: the last 10 % still move
+    assert math.isnan(ramp['settling_time'])
 
 
 def test_time_at_limit_and_broaching_edges():
@@ -97,7 +100,7 @@ def test_height_step_entry_point():
     assert m['sensor_height_steady_offset'] == pytest.approx(0.1 * FT, abs=1e-6)
     assert m['height_step_ft'] == pytest.approx(2.0)
     assert m['height_rise_time'] == pytest.approx(0.5 * math.log(9.0), rel=1e-2)
-    assert m['height_overshoot_pct'] == 0.0
+    assert m['height_overshoot_pct'] == pytest.approx(0.0, abs=1e-3)
     assert m['time_at_flap_limit_forward'] == pytest.approx(0.6, abs=0.011)
     assert m['time_at_flap_limit_aft_mid'] == 0.0
     assert m['broaching_count'] == 0

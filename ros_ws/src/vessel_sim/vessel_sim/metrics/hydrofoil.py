@@ -5,13 +5,13 @@ Core functions take plain arrays (SI, rad). The scenario entry points take a run
 
     height_step, pitch_recovery, roll_recovery, roll_command, heave_disturbance, seaway
 
-Definitions (for a response going from y0 towards the target y_ref, progress
-s = (y - y0) / (y_ref - y0)):
+Definitions (step-response conventions, as MATLAB stepinfo): a response leaves y0 and ends at
+y_final = mean of the last 10 % of the run; progress s = (y - y0) / (y_final - y0):
 - rise time: from s = 0.1 to s = 0.9 (first crossings);
-- overshoot: max(s) - 1, in % of the change (0 if never beyond the target);
-- settling time: the last instant |y - y_ref| exceeds 2 % of |y_ref - y0| (the thesis's runs
-  are 10 s, its single-foil ones 30 s);
-- steady offset: mean of y - y_ref over the last 10 % of the run;
+- overshoot: max(s) - 1, in % of the change (0 if never beyond the final value);
+- settling time: the last instant |y - y_final| exceeds 2 % of |y_final - y0| (nan if the run
+  ends outside the band: still moving);
+- steady offset: y_final - y_ref (the pure proportional laws leave small offsets);
 - time at flap limit: total time each flap is within 1e-6 rad of +-flap_limit;
 - in waves: RMS vertical acceleration (earth axes) at the CG and at the bow (the height sensor,
   68 ft forward), from the ground-truth `state` velocities; RMS error of the CG height above calm
@@ -36,17 +36,18 @@ BOW_ARM = 68.0 * 0.3048       # height sensor station, LXH
 def response(t, y, y0, y_ref, t_start=0.0, band=0.02):
     """Rise time, overshoot [%], settling time (from t_start) and steady offset of y(t)."""
     t, y = np.asarray(t, float), np.asarray(y, float)
-    change = y_ref - y0
     after = t >= t_start
     t, y = t[after], y[after]
-    out = {'steady_offset': float(np.mean(y[t >= t[0] + 0.9 * (t[-1] - t[0])]) - y_ref)}
-    if change == 0.0:
+    y_final = float(np.mean(y[t >= t[0] + 0.9 * (t[-1] - t[0])]))
+    out = {'steady_offset': y_final - y_ref}
+    change = y_final - y0
+    if abs(change) < 1e-12:
         return dict(out, rise_time=math.nan, overshoot_pct=math.nan, settling_time=math.nan)
     s = (y - y0) / change
     t10, t90 = _first_crossing(t, s, 0.1), _first_crossing(t, s, 0.9)
     out['rise_time'] = t90 - t10
     out['overshoot_pct'] = max(0.0, float(np.max(s)) - 1.0) * 100.0
-    out['settling_time'] = settling_time(t, y - y_ref, band * abs(change), t_start)
+    out['settling_time'] = settling_time(t, y - y_final, band * abs(change), t_start)
     return out
 
 
