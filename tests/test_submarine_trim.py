@@ -80,7 +80,7 @@ def test_disengaged_in_a_turn():
 
 
 def test_dead_zone_logic_and_priority_on_synthetic_errors():
-    tc = trim_controller(act=True)
+    tc = trim_controller(act=True, error_filter_tau=0.0)
     # heave error beyond the dead zone wins over a pitch-rate error (weight first)
     tc.state = np.array([-0.1 * FT, 0.01])
     d = tc.update(1e-6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, U15)

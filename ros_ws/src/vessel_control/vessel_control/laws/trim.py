@@ -17,7 +17,11 @@ L2324-2333): the line-up is reported but the pump is not run.
 
 Choices beyond the thesis (documented in params and README): the reference model uses the
 corrected U (m' + Z'q) term and, by default, the hydrostatic pitch stiffness driven by the measured
-pitch (`hydrostatic`), so that a depth change with its pitch excursion starts no pump.
+pitch (`hydrostatic`), so that a depth change with its pitch excursion starts no pump. The errors
+pass a first-order low-pass filter (`error_filter_tau`) before the dead zones: with measured (noisy)
+heave velocity the raw errors chatter across the dead-zone edges; the thesis notes that "filters
+would be required to give continuous average plane angles" (L3086-3087). The filtered errors are
+the ones reported.
 """
 import math
 from dataclasses import dataclass
@@ -57,7 +61,8 @@ class TrimController:
     def __init__(self, params, deadzone_w=0.08 * FT, deadzone_q=0.0008, ordered_weight=0.0,
                  deadzone_w_ordered=0.02 * FT, act=False, hydrostatic=True,
                  zq_term='corrected', turn_rudder=math.radians(2.0),
-                 turn_yaw_rate=math.radians(0.2), reengage_delay=20.0, min_speed=0.5):
+                 turn_yaw_rate=math.radians(0.2), reengage_delay=20.0, min_speed=0.5,
+                 error_filter_tau=5.0):
         self.params = params
         self.deadzone_w = _nonneg('deadzone_w', deadzone_w)
         self.deadzone_q = _nonneg('deadzone_q', deadzone_q)
@@ -73,6 +78,8 @@ class TrimController:
         self.turn_yaw_rate = _nonneg('turn_yaw_rate', turn_yaw_rate)
         self.reengage_delay = _nonneg('reengage_delay', reengage_delay)
         self.min_speed = _nonneg('min_speed', min_speed)
+        self.error_filter_tau = _nonneg('error_filter_tau', error_filter_tau)
+        self.errors = np.zeros(2)   # filtered (e_w, e_q)
         self.g = float(params.get('gravity', 9.80665))
         heave_pitch_model(params, 1.0, zq_term=zq_term)   # validate the parameters now
         self.state = None           # reference model [w_model, q_model]
@@ -100,6 +107,7 @@ class TrimController:
                                  t - self._turn_clear_since < self.reengage_delay)
         if disengaged:
             self.state = np.array([w, q], dtype=float)
+            self.errors[:] = 0.0
             self.mode = DISENGAGED
             return TrimDecision(DISENGAGED, 0, 0, 0.0, 0.0)
 
@@ -113,8 +121,12 @@ class TrimController:
         k4 = self._derivative(model, s + dt * k3, planes, pitch)
         self.state = s + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
-        e_w = float(self.state[0] - w)
-        e_q = float(self.state[1] - q)
+        raw = self.state - np.array([w, q])
+        if self.error_filter_tau > 0.0:
+            self.errors += (raw - self.errors) * min(1.0, dt / self.error_filter_tau)
+        else:
+            self.errors = raw
+        e_w, e_q = float(self.errors[0]), float(self.errors[1])
         dz_w = self.deadzone_w_ordered if self.ordered_weight != 0.0 else self.deadzone_w
         if e_w < -dz_w:
             mode = HEAVY
