@@ -6,6 +6,7 @@ its own) fall on exact multiples of the clock period, so controllers that step o
 their own rate (vessel_control ControllerNode) see the same ticks as in the recorded run.
 """
 import heapq
+import itertools
 import re
 
 
@@ -59,9 +60,10 @@ def clock_ticks(start_ns, stop_ns, period_ns):
 
 def schedule(messages, start_ns, stop_ns, clock_period_ns=0):
     """Merge (t, topic, data) messages within [start_ns, stop_ns] with generated clock ticks;
-    yields (t, topic, data) with topic None for a clock tick. A tick comes after the messages
-    of the same time, as the plant publishes /clock after the samples of a step: a controller
-    stepping on the tick has those samples already."""
+    yields (t, topic, data) with topic None for a generated clock tick. A tick, generated or
+    recorded, comes after the other messages of the same time, as the plant publishes /clock
+    after the samples of a step: a controller stepping on the tick has those samples already.
+    (The recorder's arrival order within one time is the executor's, not the publisher's.)"""
     def window():
         for m in messages:
             if m[0] < start_ns:
@@ -69,12 +71,15 @@ def schedule(messages, start_ns, stop_ns, clock_period_ns=0):
             if m[0] > stop_ns:
                 return
             yield m
-    streams = [((t, 0, topic, data) for t, topic, data in window())]
+    # a recorded /clock goes after the other messages of its time, as the plant sends it
+    streams = [((t, 1 if topic == '/clock' else 0, topic, data) for t, topic, data in window())]
     if clock_period_ns:
         streams.append(((t, 1, None, None)
                         for t in clock_ticks(start_ns, stop_ns, clock_period_ns)))
-    for t, _, topic, data in heapq.merge(*streams, key=lambda m: (m[0], m[1])):
-        yield t, topic, data
+    for _, group in itertools.groupby(heapq.merge(*streams, key=lambda m: m[0]),
+                                      key=lambda m: m[0]):
+        for t, _, topic, data in sorted(group, key=lambda m: m[1]):
+            yield t, topic, data
 
 
 def select_topics(names, topics=None, regex=None, exclude=None):
