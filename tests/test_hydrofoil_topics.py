@@ -45,3 +45,23 @@ def test_height_step_closed_through_sensors(ros_graph):
     # the graph run is the library run: same sensors, same law, same lockstep timing
     ref = run(mode, 4.0, initial={'down': -9.5 * FT})
     assert np.interp(t, ref['t'], ref['height_cg']) == pytest.approx(h, abs=1e-3)
+
+
+def test_broaching_reported_on_diagnostics(ros_graph):
+    """The CG 15.75 ft up puts the forward foil (15.5 ft below it) out of the water."""
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+    diags = ros_graph.collect(DiagnosticArray, '/diagnostics', 100)
+    states = ros_graph.collect(VesselState, NS + '/state', 1000)
+    ros_graph.probe()
+    plant = ros_graph.start('vessel_sim', 'plant', ns=NS, params={
+        'vessel': 'hydrofoil', 'duration': 0.5, 'dt': 0.025, 'state_rate': 40.0,
+        'initial.down': -15.75 * FT, 'wait_for_node': 'test_probe'})
+
+    def broaching():
+        return [s for _, d in diags for s in d.status if 'broaching' in s.name]
+    ros_graph.spin_until(lambda: (broaching() and states and stamp(states[-1][1]) >= 0.45)
+                         or plant.poll() is not None, 60.0)
+    assert broaching(), ros_graph.output(plant)
+    status = broaching()[0]
+    assert status.level == DiagnosticStatus.WARN
+    assert 'forward' in status.message and 'aft' not in status.message
