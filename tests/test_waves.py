@@ -52,7 +52,8 @@ def test_orbital_velocity_is_airy():
     dwdz = (down(x, z + h) - down(x, z - h)) / (2 * h)
     assert dudx + dwdz == pytest.approx(0.0, abs=1e-8)
     # above the calm level the velocity is held at its surface value
-    assert w.orbital_velocity(t, 1.0, 1.0, -0.5) == pytest.approx(w.orbital_velocity(t, 1.0, 1.0, 0))
+    surface = w.orbital_velocity(t, 1.0, 1.0, 0.0)
+    assert w.orbital_velocity(t, 1.0, 1.0, -0.5) == pytest.approx(surface)
 
 
 def test_vectorised_points_match_scalar_calls():

@@ -1,8 +1,9 @@
 """Foil height, pitch and roll control of the PC(H)-1 hydrofoil (flaps). Pure Python, SI, no ROS.
 
 Inputs per step: the height sensor's range to the local water surface (68 ft forward of the CG),
-the vertical gyro's roll and pitch, the rate gyros and the accelerometers (specific force, body
-FRD) of the IMU at the CG. Outputs: the four flap angles [rad], positive = trailing edge down =
+the vertical gyro's roll and pitch and the accelerometers (specific force, body FRD) of the IMU
+at the CG. (The rate gyros are not needed: the thesis's law has none, `platform` uses the
+accelerometers.) Outputs: the four flap angles [rad], positive = trailing edge down =
 more lift on that panel (vessel_msgs/FoilFlaps), limited to +-flap_limit.
 
 Modes
@@ -88,9 +89,9 @@ class FoilHeightLaw:
         self._h = height          # height filter state (CG above calm water), set on 1st sample
         self._climb = 0.0
 
-    def step(self, height_sensor, roll, pitch, rates, specific_force, setpoint):
-        """One control period. `setpoint` = (height [m], pitch [rad], roll [rad]); `rates` =
-        (p, q, r); `specific_force` body FRD [m/s^2]. Returns the four flap angles (rad):
+    def step(self, height_sensor, roll, pitch, specific_force, setpoint):
+        """One control period. `setpoint` = (height [m], pitch [rad], roll [rad]);
+        `specific_force` body FRD [m/s^2] (accelerometers). Returns the four flap angles (rad):
         forward, aft_mid, aft_port, aft_starboard."""
         h_ref, theta_ref, phi_ref = setpoint
         roll_err = phi_ref - roll
@@ -106,12 +107,12 @@ class FoilHeightLaw:
         elif self.mode == 'aft_only':
             d_f, d_a, d_s = 0.0, K_AFT_ONLY * (h_ref - height_sensor), 0.0
         else:
-            d_f, d_a = self._platform(height_sensor, roll, pitch, rates, specific_force, h_ref,
+            d_f, d_a = self._platform(height_sensor, roll, pitch, specific_force, h_ref,
                                       theta_ref)
         lim = self.flap_limit
         return np.clip([d_f, d_a, -d_s, d_s], -lim, lim)
 
-    def _platform(self, height_sensor, roll, pitch, rates, f_body, h_ref, theta_ref):
+    def _platform(self, height_sensor, roll, pitch, f_body, h_ref, theta_ref):
         g = self.gains
         # vertical acceleration, up positive: a_ned = R f + g e_z
         cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)

@@ -62,17 +62,16 @@ class FoilHeight(ControllerNode):
     def _on_imu(self, msg):
         o = msg.orientation
         roll, pitch, _ = frames.marine_from_enu_quaternion([o.x, o.y, o.z, o.w])
-        w, a = msg.angular_velocity, msg.linear_acceleration
-        self.imu = (roll, pitch, frames.flu_to_frd([w.x, w.y, w.z]),
-                    frames.flu_to_frd([a.x, a.y, a.z]))
+        a = msg.linear_acceleration
+        self.imu = (roll, pitch, frames.flu_to_frd([a.x, a.y, a.z]))
 
     def step(self, t_ns):
         if self.height is None or self.imu is None:
             return       # no sensor data yet
         sp = self.setpoints.current(t_ns)
         ref = (sp.height, sp.pitch, sp.roll) if sp is not None else (self.default_height, 0.0, 0.0)
-        roll, pitch, rates, accel = self.imu
-        flaps = self.law.step(self.height, roll, pitch, rates, accel, ref)
+        roll, pitch, accel = self.imu
+        flaps = self.law.step(self.height, roll, pitch, accel, ref)
         msg = FoilFlaps()
         msg.header.stamp = self.stamp(t_ns)
         msg.forward, msg.aft_mid, msg.aft_port, msg.aft_starboard = (float(f) for f in flaps)

@@ -26,7 +26,6 @@ from .base import CommandField, Truth, VesselModel, first_order_rate_limited, \
 
 FLAPS = ('flap_forward', 'flap_aft_mid', 'flap_aft_port', 'flap_aft_starboard')
 FOILS = ('forward', 'aft_mid', 'aft_port', 'aft_starboard')     # same order as FLAPS
-STRUTS = ('forward', 'aft_port', 'aft_starboard')
 WARN = 1   # diagnostic_msgs/DiagnosticStatus.WARN
 
 
@@ -152,7 +151,8 @@ class HydrofoilModel(VesselModel):
         # sum of r_i x F_i: foils (Fx, 0, Fz), struts (Fx, Fy, 0), thrust (T, 0, 0) at y = 0
         moment = np.array([
             (fy_ * ffz).sum() - (sz_at * fsy).sum(),
-            (fz_ * ffx - fx_ * ffz).sum() + (sz_at * fsx).sum() + self.thrust_point[2] * self.thrust,
+            (fz_ * ffx - fx_ * ffz).sum() + (sz_at * fsx).sum()
+            + self.thrust_point[2] * self.thrust,
             -(fy_ * ffx).sum() + (sx * fsy - sy * fsx).sum()])
         return force, moment, depth[0:4], lift
 
