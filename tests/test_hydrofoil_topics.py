@@ -65,3 +65,10 @@ def test_broaching_reported_on_diagnostics(ros_graph):
     status = broaching()[0]
     assert status.level == DiagnosticStatus.WARN
     assert 'forward' in status.message and 'aft' not in status.message
+
+
+def test_bad_controller_parameter_is_one_line_and_exit_2(ros_graph):
+    proc = ros_graph.start('vessel_control', 'foil_height', ns=NS, params={'mode': 'pid'})
+    assert proc.wait(60) == 2
+    out = ros_graph.output(proc)
+    assert "'mode'" in out and 'nagara1974' in out and 'Traceback' not in out
