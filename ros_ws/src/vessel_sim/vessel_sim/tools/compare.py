@@ -98,8 +98,9 @@ def exceeded(report, tolerance):
     return bad
 
 
-def print_report(report, tolerance, out=sys.stdout, verbose=False):
+def print_report(report, tolerance, out=None, verbose=False):
     """Fields beyond the tolerance (all fields with verbose), one line each, per topic."""
+    out = out or sys.stdout
     for topic, info in report['topics'].items():
         shown = {n: r for n, r in info['fields'].items() if verbose or r['max'] > tolerance}
         equal = len(info['fields']) - sum(1 for r in info['fields'].values()
