@@ -42,6 +42,9 @@ SURFACES = ('stern_planes', 'fairwater_planes', 'rudder')
 
 # BallastCommand line-ups -> (source tank index or None for the sea, destination index or None)
 PUMP_OFF, AUX_TO_SEA, SEA_TO_AUX, FORWARD_TO_AFT, AFT_TO_FORWARD = range(5)
+# diagnostic_msgs/DiagnosticStatus.WARN as rclpy spells it (a byte): the plant compares levels with
+# the message constants
+WARN = b'\x01'
 LINEUPS = {PUMP_OFF: None, AUX_TO_SEA: (0, None), SEA_TO_AUX: (None, 0),
            FORWARD_TO_AFT: (1, 2), AFT_TO_FORWARD: (2, 1)}
 
@@ -303,9 +306,9 @@ class SubmarineModel(VesselModel):
     def events(self, t, x, env):
         out = []
         if x[2] < 0.0:
-            out.append((1, 'broached', f'depth {x[2]:.1f} m: the boat is above the surface'))
+            out.append((WARN, 'broached', f'depth {x[2]:.1f} m: the boat is above the surface'))
         if abs(x[4]) > math.radians(45.0):
-            out.append((1, 'large pitch', f'pitch {math.degrees(x[4]):.1f} deg'))
+            out.append((WARN, 'large pitch', f'pitch {math.degrees(x[4]):.1f} deg'))
         return out
 
     # ---- trimmed condition (used by scenarios and tests) -------------------------------------
