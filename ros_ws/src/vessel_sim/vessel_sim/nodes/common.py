@@ -103,13 +103,16 @@ class Diagnostics:
         self.last_publish = -math.inf
 
     def report(self, name, message, level=DiagnosticStatus.WARN, stamp=None):
+        """Count and publish a condition; `level` is a DiagnosticStatus constant (bytes) or the
+        plain integer 0..3 that ROS-free models return."""
+        level = _level_bytes(level)
         new = name not in self.counts
         self.counts[name] = self.counts.get(name, 0) + 1
         self.last_message[name] = message
         self.levels[name] = level
         if new or self.counts[name] <= 3:
             # rclpy ties a severity to each call site: one call per level
-            if level >= DiagnosticStatus.ERROR:
+            if level[0] >= DiagnosticStatus.ERROR[0]:
                 self.node.get_logger().error(f'{name}: {message}')
             elif level == DiagnosticStatus.WARN:
                 self.node.get_logger().warning(f'{name}: {message}')
@@ -146,6 +149,10 @@ class Diagnostics:
                                   hardware_id=self.hardware_id, message='ok')
             msg.status.append(st)
         self.pub.publish(msg)
+
+
+def _level_bytes(level):
+    return bytes([level]) if isinstance(level, int) else level
 
 
 def run_node(factory, args=None, spin=None):
