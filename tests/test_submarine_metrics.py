@@ -120,6 +120,7 @@ def test_vertical_overshoot_entry_point():
                                    'surge': 0 * t + 7.7},
               '/submarine/actuators': {'t': t, 'surfaces.stern_planes': stern}}
     m = sm.vertical_overshoot(series, {'vessel': 'submarine'})
-    assert m['reversal_found'] and m['reversal_time_s'] == pytest.approx(5.0, abs=1e-9)   # first pitch <= -5 deg
+    assert m['reversal_found']
+    assert m['reversal_time_s'] == pytest.approx(5.0, abs=1e-9)     # first pitch <= -5 deg
     assert m['overshoot_pitch_deg'] == pytest.approx(-10.0, abs=1e-6)
     assert m['overshoot_depth_ft'] == pytest.approx((10.0 - 2.5) / FT, abs=1e-6)

@@ -2,13 +2,14 @@
 # C, D, E = (1.0, 100.0, 1.0), no error limiter, order 10 ft deeper at t = 0 (sign [INFER]).
 # The thesis's boat pitched the wrong way with both planes far down (-80/-50 deg unconstrained).
 # On this plant the reduced design drives depth by plane lift and the boat pitches bow up and
-# rises: the run ends early (60 s) before the pitch approaches 90 deg, where Euler angles fail.
-description: "S6 (thesis Figs III-8..10): LQR step 10 ft, C, D, E = 1, 100, 1, no limiter (60 s)"
+# rises: the run ends early (30 s), before the pitch passes about 60 deg (it reaches 90 deg, where
+# the Euler angles fail, near 50 s).
+description: "S6 (thesis Figs III-8..10): LQR step 10 ft, C, D, E = 1, 100, 1, no limiter (30 s)"
 vessel: submarine
 mode: lockstep
 seed: 1
 control_rate: 10.0
-duration: 60.0
+duration: 30.0
 lockstep_topics: [cmd/control_surfaces]
 initial: {down: 152.4, u: 7.720584}          # 500 ft, 15 kn, tanks empty, planes 0
 nodes:

@@ -3,13 +3,14 @@
 # The thesis ran it without plane limits, and with limits got a limit cycle; the plant's
 # 25 deg limits are kept here (override model.*_planes.limit to widen them).
 # On this plant the reduced design drives depth by plane lift and the boat pitches bow up and
-# rises: the run ends early (60 s) before the pitch approaches 90 deg, where Euler angles fail.
-description: "S7 (thesis Figs III-11..13): LQR step 10 ft, C, D, E = 10, 300, 1, no limiter (60 s)"
+# rises: the run ends early (30 s), before the pitch passes about 60 deg (it reaches 90 deg, where
+# the Euler angles fail, near 50 s).
+description: "S7 (thesis Figs III-11..13): LQR step 10 ft, C, D, E = 10, 300, 1, no limiter (30 s)"
 vessel: submarine
 mode: lockstep
 seed: 1
 control_rate: 10.0
-duration: 60.0
+duration: 30.0
 lockstep_topics: [cmd/control_surfaces]
 initial: {down: 152.4, u: 7.720584}          # 500 ft, 15 kn, tanks empty, planes 0
 nodes:

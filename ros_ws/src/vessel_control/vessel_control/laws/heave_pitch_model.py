@@ -25,7 +25,6 @@ class HeavePitchModel:
     speed: float
     A: np.ndarray          # 4x4 design A (reduced or full)
     B: np.ndarray          # 4x2
-    mass: np.ndarray       # 2x2 primed acceleration matrix [[m'-Z'wdot, -l Z'qdot], [...]]
     hydrostatic: np.ndarray  # (d w_dot/d theta, d q_dot/d theta) of the full model
     heave_force_gain: np.ndarray  # (w_dot, q_dot) per newton of downward force at the CG
 
@@ -65,8 +64,7 @@ def heave_pitch_model(params, speed, full=False, zq_term='corrected'):
     g = _number(params, 'gravity', 0.0) if 'gravity' in params else GRAVITY
     U = float(speed)
 
-    a, b = m - c['Zwdot'], -l * c['Zqdot']
-    cc, d = -c['Mwdot'] / l, Iy - c['Mqdot']
+    a, d = m - c['Zwdot'], Iy - c['Mqdot']     # diagonal of the primed acceleration matrix
     det = d * a - c['Mwdot'] * c['Zqdot']     # (I'y - M'qdot)(m' - Z'wdot) - M'wdot Z'qdot
     zq = c['Zq'] + (m if zq_term == 'corrected' else 0.0)
     A11 = (d * c['Zw'] + c['Zqdot'] * c['Mw']) * U / (l * det)
@@ -91,5 +89,4 @@ def heave_pitch_model(params, speed, full=False, zq_term='corrected'):
         A[0, 2] = -U
         A[1, 2], A[3, 2] = hydro
     B = np.array([[0.0, 0.0], [B11, B21], [0.0, 0.0], [B12, B22]])
-    return HeavePitchModel(speed=U, A=A, B=B, mass=np.array([[a, b], [cc, d]]),
-                           hydrostatic=hydro, heave_force_gain=heave_force)
+    return HeavePitchModel(speed=U, A=A, B=B, hydrostatic=hydro, heave_force_gain=heave_force)

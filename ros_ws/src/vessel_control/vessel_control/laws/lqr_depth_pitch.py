@@ -102,7 +102,8 @@ class DepthPitchLQR:
 
     def gain(self, speed):
         U = max(float(speed), self.min_speed)
-        if self._gain is None or abs(U - self._gain_speed) > self.resolve_fraction * self._gain_speed:
+        if self._gain is None or \
+                abs(U - self._gain_speed) > self.resolve_fraction * self._gain_speed:
             self._gain, self._gain_speed = self.riccati_gain(U), U
         return self._gain
 

@@ -8,7 +8,8 @@ plane and rudder angles (plane-angle indicators). Outputs at every tick: `cmd/ba
 `trim/status` (vessel_msgs/TrimStatus: mode, errors, advised line-up, ordered weight).
 Parameters: act (operator consent; false = advise only), deadzone_w [m/s], deadzone_q [rad/s],
 ordered_weight [kg, heavy +], deadzone_w_ordered [m/s], hydrostatic, zq_term, turn_rudder [rad],
-turn_yaw_rate [rad/s], reengage_delay [s], error_filter_tau [s], pump_rate_fraction; sensor parameters as depth_pitch.
+turn_yaw_rate [rad/s], reengage_delay [s], error_filter_tau [s], pump_rate_fraction; sensor
+parameters as depth_pitch.
 """
 import math
 

@@ -1,17 +1,19 @@
-"""6-DOF submarine of Drurey (1975): Gertler & Hagen (1967) standard equations with variable ballast.
+"""6-DOF submarine of Drurey (1975): Gertler & Hagen (1967) equations with variable ballast.
 
-Equations: /work/shared/models/submarine.md section 3 (the thesis appendix, from NSRDC P-433-H-01),
-origin at the CG on principal axes, W = B with the CB above the CG, primed (nondimensional)
-coefficients with explicit (rho/2) l^n factors, eta = u_c/u propulsion. The acceleration terms form a
-constant 6x6 matrix factored once (LU replaces the thesis's Cramer's rule); everything else is on the
-right-hand side. Coefficients and their provenance: params/submarine.yaml.
+Equations: /work/shared/models/submarine.md section 3 (the thesis appendix, from NSRDC
+P-433-H-01), origin at the CG on principal axes, W = B with the CB above the CG, primed
+(nondimensional) coefficients with explicit (rho/2) l^n factors, eta = u_c/u propulsion. The
+acceleration terms form a constant 6x6 matrix factored once (LU replaces the thesis's Cramer's
+rule); everything else is on the right-hand side. Coefficients, provenance: params/submarine.yaml.
 
-Variable ballast (section 3.8): three tanks on the body x-axis (auxiliary at the CG, forward and after
-trim) whose water acts only as weight at the tank position; m and I stay constant. One fixed-rate pump
-with the four BallastCommand line-ups; negative contents are allowed (the thesis allows them).
+Variable ballast (section 3.8): three tanks on the body x-axis (auxiliary at the CG, forward and
+after trim) whose water acts only as weight at the tank position; m and I stay constant. One
+fixed-rate pump with the four BallastCommand line-ups; negative contents are allowed (as in the
+thesis).
 
-Extra states: the three surface angles in the ROS sign convention of ControlSurfaces.msg, then the tank
-water masses [kg]. `_internal_surfaces` is the one place the ROS convention becomes the model's.
+Extra states: the three surface angles in the ROS sign convention of ControlSurfaces.msg, then the
+tank water masses [kg]. `_internal_surfaces` is the one place where the ROS convention becomes
+the model's.
 """
 import math
 
@@ -142,7 +144,8 @@ class SubmarineModel(VesselModel):
         sets = prop.get('sets')
         if not isinstance(breaks, list) or len(breaks) != 3 or \
                 any(not isinstance(b, (int, float)) for b in breaks) or breaks != sorted(breaks):
-            raise ParameterError('propulsion.breakpoints', breaks, 'three increasing numbers k1..k3')
+            raise ParameterError('propulsion.breakpoints', breaks,
+                                 'three increasing numbers k1..k3')
         if not isinstance(sets, list) or len(sets) != 4 or any(
                 not isinstance(s, list) or len(s) != 3 or
                 any(not isinstance(v, (int, float)) or not math.isfinite(v) for v in s)
