@@ -3,9 +3,11 @@
     ros2 run vessel_control trim --ros-args -r __ns:=/submarine -p act:=true
 
 Inputs: `pressure`, `imu/data`, `dvl` (speed log) as for the autopilot, `actuators` for the actual
-plane and rudder angles (plane-angle indicators). Outputs at every tick: `cmd/ballast`
-(vessel_msgs/BallastCommand: the ordered line-up, PUMP_OFF while advising or in trim) and
-`trim/status` (vessel_msgs/TrimStatus: mode, errors, advised line-up, ordered weight).
+plane and rudder angles (plane-angle indicators). Outputs at every tick: `trim/status`
+(vessel_msgs/TrimStatus: mode, errors, advised line-up, ordered weight) and, only with the
+operator's consent (`act`), `cmd/ballast` (vessel_msgs/BallastCommand: the line-up, PUMP_OFF in
+trim). Advising, the node leaves the pump to the operator (the thesis's passive override), so
+manual pump orders on cmd/ballast are not overridden.
 Parameters: act (operator consent; false = advise only), deadzone_w [m/s], deadzone_q [rad/s],
 ordered_weight [kg, heavy +], deadzone_w_ordered [m/s], hydrostatic, zq_term, turn_rudder [rad],
 turn_yaw_rate [rad/s], reengage_delay [s], error_filter_tau [s], pump_rate_fraction; sensor
@@ -89,7 +91,9 @@ class Trim(ControllerNode):
                     f't = {t:.1f} s: {MODE_NAMES[decision.mode]}'
                     + (f', line-up {LINEUP_FOR_MODE[decision.mode]}'
                        + ('' if self.law.act else ' (advised)') if decision.advised_lineup else ''))
-        self.last = [(self.ballast_pub, cmd), (self.status_pub, status)]
+        self.last = [(self.status_pub, status)]
+        if self.law.act:
+            self.last.insert(0, (self.ballast_pub, cmd))
         for pub, msg in self.last:
             pub.publish(msg)
         self.diag.maybe_publish(t, stamp)
