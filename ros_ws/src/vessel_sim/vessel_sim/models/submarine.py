@@ -18,7 +18,7 @@ the model's.
 import math
 
 import numpy as np
-from scipy.linalg import lu_factor, lu_solve
+from scipy.linalg import get_lapack_funcs, lu_factor
 
 from .base import CommandField, ParameterError, VesselModel, kinematics, \
     first_order_rate_limited, rotation_ned_from_body, GRAVITY
@@ -101,7 +101,8 @@ class SubmarineModel(VesselModel):
         self.zB = self.zB_prime * l                        # CB relative to CG, + down
         self.buoyancy = self.mass * self.g                 # W = B (neutral)
         self.mass_matrix = self._mass_matrix()
-        self._lu = lu_factor(self.mass_matrix)
+        self._lu, self._piv = lu_factor(self.mass_matrix)
+        self._getrs = get_lapack_funcs('getrs', (self._lu,))   # lu_solve without its wrapper
 
         self.command_fields = {
             'stern_planes': CommandField(1, -self.surface_limits['stern_planes'][0],
@@ -209,8 +210,9 @@ class SubmarineModel(VesselModel):
         uu = u * u
         sv = math.copysign(1.0, v) if v != 0.0 else 0.0
         sw = math.copysign(1.0, w) if w != 0.0 else 0.0
-        Wt = float(np.sum(tank_weight))
-        Wx = float(np.dot(tank_weight, self.tank_x))
+        Wt = float(tank_weight[0] + tank_weight[1] + tank_weight[2])
+        Wx = float(tank_weight[0] * self.tank_x[0] + tank_weight[1] * self.tank_x[1]
+                   + tank_weight[2] * self.tank_x[2])
         m, zBB = self.mass, self.zB * self.buoyancy
 
         X = (hl[4] * (c.Xqq * q * q + c.Xrr * r * r + c.Xrp * r * p)
@@ -266,16 +268,17 @@ class SubmarineModel(VesselModel):
         nu_r[0:3] -= current_body
         u_c = float(cmd['speed'][0])
         rhs = self.forces(nu_r, eta[3:6], self._internal_surfaces(x), u_c, self.tank_weights(x))
-        nu_dot = lu_solve(self._lu, rhs, check_finite=False)
+        nu_dot = self._getrs(self._lu, self._piv, rhs)[0]
         # nu_r_dot is solved for; a steady current seen from rotating axes adds -omega x v_c
-        nu_dot[0:3] -= np.cross(nu[3:6], current_body)
+        if current_body.any():
+            nu_dot[0:3] -= np.cross(nu[3:6], current_body)
 
         xdot = np.zeros_like(x)
         xdot[0:6] = kinematics(eta, nu)
         xdot[6:12] = nu_dot
         for i, s in enumerate(SURFACES):
             limit, rate, tau = self.surface_limits[s]
-            order = float(np.clip(cmd[s][0], -limit, limit))
+            order = min(max(float(cmd[s][0]), -limit), limit)
             xdot[12 + i] = first_order_rate_limited(x[12 + i], order, tau, rate)
         xdot[15:18] = self.tank_flows(cmd)
         return xdot
