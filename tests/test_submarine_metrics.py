@@ -124,3 +124,9 @@ def test_vertical_overshoot_entry_point():
     assert m['reversal_time_s'] == pytest.approx(5.0, abs=1e-9)     # first pitch <= -5 deg
     assert m['overshoot_pitch_deg'] == pytest.approx(-10.0, abs=1e-6)
     assert m['overshoot_depth_ft'] == pytest.approx((10.0 - 2.5) / FT, abs=1e-6)
+    # the recorded order, when present, times the reversal (the actual planes lag it)
+    series['/submarine/cmd/control_surfaces'] = {'t': t, 'stern_planes': np.where(
+        t < 3.0, np.radians(20.0), np.radians(-20.0))}
+    m = sm.vertical_overshoot(series, {'vessel': 'submarine'})
+    assert m['reversal_time_s'] == pytest.approx(3.0)
+    assert m['pitch_at_reversal_deg'] == pytest.approx(-3.0)

@@ -139,16 +139,22 @@ def open_loop(series, scenario):
 
 
 def vertical_overshoot(series, scenario):
-    """S1: overshoot pitch and depth after the stern-plane reversal (NSRDC manoeuvre)."""
+    """S1: overshoot pitch and depth after the stern-plane reversal (NSRDC manoeuvre). The reversal
+    is the first negative stern-plane order on cmd/control_surfaces when recorded, else the first
+    actual stern-plane angle below -1 deg."""
     st, act = _state(series, scenario), _actuators(series, scenario)
-    ds = act['surfaces.stern_planes']
-    rev = np.nonzero(ds < -math.radians(1.0))[0]
+    cmd = series.get(_ns(scenario) + '/cmd/control_surfaces')
+    if cmd is not None and len(cmd['t']):
+        t_ds, ds, level = np.asarray(cmd['t'], float), np.asarray(cmd['stern_planes']), 0.0
+    else:
+        t_ds, ds, level = act['t'], act['surfaces.stern_planes'], -math.radians(1.0)
+    rev = np.nonzero(ds < level)[0]
     out = {'reversal_found': bool(rev.size)}
     z = (st['down'] - st['down'][0]) / FT
     if rev.size:
-        t_rev = act['t'][rev[0]]
+        t_rev = t_ds[rev[0]]
         after = st['t'] >= t_rev
-        i_rev = int(np.searchsorted(st['t'], t_rev))
+        i_rev = min(int(np.searchsorted(st['t'], t_rev)), st['t'].size - 1)
         out.update(reversal_time_s=float(t_rev),
                    pitch_at_reversal_deg=math.degrees(st['pitch'][i_rev]),
                    overshoot_pitch_deg=math.degrees(float(np.min(st['pitch'][after]))),
