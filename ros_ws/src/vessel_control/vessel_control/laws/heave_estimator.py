@@ -6,8 +6,8 @@ accelerometer and attitude (high frequencies), so the rate estimate has no filte
     z_hat' = v_hat + 2 zeta wn (z - z_hat),   v_hat' = a_down + wn^2 (z - z_hat)
 with a_down = (R f)_z + g, f the specific force in body axes. A constant accelerometer bias b
 (earth-down component) biases the rate estimate by +2 zeta b / wn. The body heave velocity
-follows from the kinematics z_dot = -u sin(theta) + v cos(theta) sin(phi) + w cos(theta) cos(phi) with the
-speed log's u and v = 0 (no sway measurement).
+follows from the kinematics z_dot = -u sin(theta) + v cos(theta) sin(phi) + w cos(theta) cos(phi)
+with the speed log's u and v = 0 (no sway measurement).
 """
 import math
 
