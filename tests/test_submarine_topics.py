@@ -51,3 +51,15 @@ def test_depth_change_and_trim_closed_through_sensors(ros_graph):
     assert any(m.mode == TrimStatus.MODE_HEAVY and m.acting for _, m in status)
     aux = [m.tank_water_mass[0] for _, m in actuators]
     assert aux[-1] < aux[0] - 1000.0 * LB
+
+
+def test_bad_controller_parameters_end_with_one_line_and_code_2(ros_graph):
+    cases = [('depth_pitch', {'mode': 'pid'}, 'mode'),
+             ('depth_pitch', {'rudder_orders': "'[[0.0]]'"}, 'rudder_orders'),   # a string
+             ('trim', {'deadzone_w': -1.0}, 'deadzone_w')]
+    procs = [(ros_graph.start('vessel_control', exe, ns=NS, params=p), name)
+             for exe, p, name in cases]
+    for proc, name in procs:
+        assert proc.wait(60) == 2
+        out = ros_graph.output(proc).strip().splitlines()
+        assert len(out) == 1 and f"'{name}'" in out[0]
