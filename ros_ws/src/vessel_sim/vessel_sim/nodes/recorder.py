@@ -34,6 +34,15 @@ from .common import declare_checked, use_sim_time_override
 
 DEFAULT_EXCLUDE = r'^/(rosout|parameter_events)$'
 MIN_DEPTH = 1000      # subscription queue: no drops at IMU rates while the file is written
+DRAIN = 200           # messages taken per callback beyond the first
+
+
+def take(sub):
+    """Next queued serialized message of a raw subscription, or None (rclpy 7 handle API, as
+    its executor calls it)."""
+    with sub.handle:
+        info = sub.handle.take_message(sub.msg_type, True)
+    return None if info is None else info[0]
 
 
 def message_class(type_name):
@@ -148,6 +157,16 @@ class Recorder(Node):
         is_clock = name == '/clock'
 
         def on_message(data):
+            handle(data)
+            # Take what else is queued on this topic now: the executor's per-message cost
+            # (wait set, task) otherwise caps the recorder at a few thousand messages/s.
+            for _ in range(DRAIN):
+                data = take(sub)
+                if data is None:
+                    break
+                handle(data)
+
+        def handle(data):
             if self.failed is not None:
                 return
             t_ns = cdr_stamp_ns(data) if header_stamp else None

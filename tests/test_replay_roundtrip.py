@@ -1,0 +1,96 @@
+"""Round trip through the user commands: scripts/run records a scenario, scripts/replay plant
+re-drives a fresh plant with the recorded commands (same model and seed: the same trajectory,
+position within 1e-6 m), a changed model parameter shows as a difference in scripts/compare;
+scripts/replay controller re-drives the station keeping from the recorded sensors."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+from graph import next_domain_id
+from vessel_sim.bag.series import read_series
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+pytestmark = pytest.mark.skipif('AMENT_PREFIX_PATH' not in os.environ,
+                                reason='needs the sourced workspace (scripts/test does it)')
+POSITION = ['/rov/state', '/rov/odom']
+POSITION_FIELDS = r'^(north|east|down|pose\.pose\.position\.[xyz])$'
+
+
+def script(name, *args, env, timeout=300):
+    return subprocess.run([os.path.join(ROOT, 'scripts', name), *map(str, args)], env=env,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+@pytest.fixture(scope='module')
+def recorded(tmp_path_factory):
+    env = dict(os.environ, ROS_DOMAIN_ID=str(next_domain_id()),
+               ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST')
+    run = tmp_path_factory.mktemp('roundtrip') / 'run'
+    res = script('run', 'rov_station_keeping', '--set', 'duration=31', '--out', run, env=env)
+    assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-2000:]
+    assert res.stdout.strip().splitlines()[-1] == str(run)
+    return run, env
+
+
+def test_same_model_and_seed_reproduce_the_trajectory(recorded):
+    run, env = recorded
+    out = run.parent / 'replay_same'
+    res = script('replay', 'plant', run, '--out', out, env=env)
+    assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-2000:]
+    assert res.stdout.strip().splitlines()[-1] == str(out)
+    cmp = script('compare', run / 'bag', out / 'bag', '--topics', *POSITION,
+                 '--fields', POSITION_FIELDS, '--tolerance', '1e-6', env=env)
+    assert cmp.returncode == 0, cmp.stdout
+    a = read_series(str(run / 'bag'), POSITION)['/rov/state']
+    b = read_series(str(out / 'bag'), POSITION)['/rov/state']
+    # the whole run is replayed; the bag may miss samples where the plant's keep-last-10
+    # publishers outran a stalled recorder (reported: the plant needs flow control)
+    assert b['t'][0] == 0.0 and b['t'][-1] == pytest.approx(31.0)
+    common, ia, ib = np.intersect1d(np.round(a['t'] * 1e9), np.round(b['t'] * 1e9),
+                                    return_indices=True)
+    assert len(common) >= 0.9 * (31 * 50 + 1)
+    for f in ('north', 'east', 'down'):
+        np.testing.assert_allclose(b[f][ib], a[f][ia], rtol=0, atol=1e-6)
+
+
+def test_changed_model_parameter_shows_a_difference(recorded):
+    run, env = recorded
+    out = run.parent / 'replay_heavier'
+    res = script('replay', 'plant', run, '--out', out, '--set', 'model.inertia_sway=150',
+                 env=env)
+    assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-2000:]
+    cmp = script('compare', run / 'bag', out / 'bag', '--topics', *POSITION,
+                 '--fields', POSITION_FIELDS, '--tolerance', '1e-6', env=env)
+    assert cmp.returncode == 1
+    assert 'fields differ by more than 1e-06' in cmp.stdout
+    a = read_series(str(run / 'bag'), POSITION)['/rov/state']
+    b = read_series(str(out / 'bag'), POSITION)['/rov/state']
+    _, ia, ib = np.intersect1d(np.round(a['t'] * 1e9), np.round(b['t'] * 1e9),
+                               return_indices=True)
+    # the same recorded thrust on a heavier sway inertia: the sway response differs
+    assert np.max(np.abs(b['east'][ib] - a['east'][ia])) > 1e-4
+
+
+def test_controller_replay_reproduces_the_recorded_commands(recorded):
+    run, env = recorded
+    out = run.parent / 'replay_controller'
+    res = script('replay', 'controller', run, '--node', 'vessel_control/station_keeping',
+                 '--rate', '2', '--out', out, env=env)
+    assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-2000:]
+    topic = '/rov/cmd/wrench'
+    a, b = read_series(str(run / 'bag'), [topic])[topic], read_series(str(out / 'bag'),
+                                                                      [topic])[topic]
+    # one command per 10 Hz tick of the recorded /clock, stamped as in the run
+    np.testing.assert_allclose(np.unique(b['t']), np.arange(311) * 0.1, atol=1e-9)
+    _, ia, ib = np.intersect1d(np.round(a['t'] * 1e9), np.round(b['t'] * 1e9),
+                               return_indices=True)
+    first = a['t'][ia] <= 10.0
+    assert first.sum() == 101
+    for field in ('wrench.force.x', 'wrench.force.y', 'wrench.force.z', 'wrench.torque.z'):
+        # same inputs at the same ticks, same law: the same commands. Checked over the first
+        # 10 s: later, the station keeping (live as well as replayed) can diverge at some
+        # tick, as two identical live runs do (reported: order of same-stamp samples).
+        np.testing.assert_allclose(b[field][ib][first], a[field][ia][first], rtol=0,
+                                   atol=1e-6, err_msg=field)
