@@ -1,7 +1,8 @@
 # Source: Drurey (1975) L2348-2363, Fig IV-2 (S12): S8 autopilot, trim model running (advise
-# only), the auxiliary tank flooded by hand. Amount and rate are not stated: starting light (tanks
-# empty; 17,007 lb short of trim) the tank is flooded at 8000 lb/min for 160 s (21,300 lb), so the
-# fairwater angle and the heave-velocity error cross zero together (thesis check 1) near 128 s.
+# only), the auxiliary tank flooded by hand. Amount and rate are not stated: starting light (fore/aft
+# moment trimmed, auxiliary empty: 17,007 lb short of trim) the tank is flooded at 8000 lb/min for
+# 160 s (21,300 lb), so the fairwater angle and the heave-velocity error cross zero together
+# (thesis check 1) near 128 s.
 description: "S12 (thesis Fig IV-2): model comparison while flooding the auxiliary tank, advise-only trim (250 s)"
 vessel: submarine
 mode: lockstep
@@ -10,7 +11,7 @@ control_rate: 10.0
 duration: 250.0
 lockstep_topics: [cmd/control_surfaces]
 model: {pump_rate: 8000 lb/min}
-initial: {down: 152.4, u: 7.720584}          # 500 ft, 15 kn, tanks empty, planes 0
+initial: {down: 152.4, u: 7.720584, tank_forward_trim: 6928.64, tank_after_trim: -6928.64}
 nodes:
   - {package: vessel_control, executable: depth_pitch, parameters: {mode: drurey1975, C: 10.0, D: 3000.0, E: 1.0}}
   - {package: vessel_control, executable: trim, parameters: {act: false}}
