@@ -134,6 +134,12 @@ class VesselModel:
     def default_command(self):
         return {k: np.full(f.size, f.default) for k, f in self.command_fields.items()}
 
+    def safe_command(self, cmd):
+        """Values the plant applies when a command topic goes stale (`command_timeout`), given
+        the command in force: the defaults (surfaces and flaps neutral, thrusters zero, pump
+        off) unless a model keeps some (e.g. the ship's engine order)."""
+        return self.default_command()
+
     def derivatives(self, t, x, cmd, env):
         raise NotImplementedError
 

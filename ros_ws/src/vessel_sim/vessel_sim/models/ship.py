@@ -236,6 +236,11 @@ class ShipModel(VesselModel):
                                  f'{steam:.3f} > 1)')
         return n * TWO_PI, steam
 
+    def safe_command(self, cmd):
+        """Stale commands: rudder midships, the engine order in force kept (a sudden stop or
+        reversal is no safer for a ship under way than holding her speed)."""
+        return {'rudder': np.zeros(1), 'engine_order': np.array(cmd['engine_order'], float)}
+
     def initial_state(self, initial=None):
         """As the base class; with a speed u and neither shaft_speed nor steam given, the
         engine starts trimmed for a straight calm-water run at u, and the default engine order

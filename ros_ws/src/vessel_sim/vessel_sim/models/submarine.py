@@ -173,6 +173,12 @@ class SubmarineModel(VesselModel):
         ], dtype=float)
 
     # ---- state ------------------------------------------------------------------------------
+    def safe_command(self, cmd):
+        """Stale commands: planes and rudder neutral, pump off, the ordered speed kept."""
+        safe = self.default_command()
+        safe['speed'] = np.array(cmd['speed'], float)
+        return safe
+
     def initial_state(self, initial=None):
         initial = dict(initial or {})
         initial.setdefault('u', self.design_speed)

@@ -6,7 +6,9 @@
 Parameters (validated at start; a bad one ends the node with one line naming it):
   vessel            rov | submarine | ship | hydrofoil
   params_file       vessel parameter YAML (default: share/vessel_sim/params/<vessel>.yaml)
-  model.*, sensors.*, initial.*, environment.*   dotted overrides of the parameter file
+  model.*, sensors.*, initial.*, environment.*   dotted overrides of the parameter file; a
+                    string value starting with '[' or '{' is YAML text, e.g.
+                    -p sensors.dvl.faults:="'[{kind: freeze, start: 10.0, end: 20.0}]'"
   environment       YAML text of the environment section (current, wind, waves, seabed, walls)
   seed              noise and environment seed (int >= 0)
   dt                integration step [s] (0: the model's default)
@@ -15,10 +17,16 @@ Parameters (validated at start; a bad one ends the node with one line naming it)
   state_rate        rate of odom/state/actuators [Hz]
   lockstep_topics   comma-separated command topics to wait for, e.g. "cmd/thrusters"
   lockstep_period   [s] sim time between waits (the controllers' period)
-  lockstep_timeout  [s] wall time to wait before reporting and going on
+  lockstep_timeout  [s] wall time to wait before reporting and going on; a topic that timed out
+                    is not waited for again until a command on it arrives (a dead controller
+                    does not stall the run)
+  command_timeout   [s] sim time after the newest command received on a topic before it is
+                    reported stale on /diagnostics and the topic's fields take the model's
+                    `safe_command` (0: never); the next command received ends it
   wait_for_node     name of a node (e.g. the recorder) that must subscribe to every output
                     before the first step (waits up to `startup_timeout` s)
 """
+import bisect
 import math
 import time
 
@@ -43,6 +51,7 @@ from ..simulation import Simulation
 from . import ros_convert
 from .common import CLOCK_QOS, RELIABLE, Diagnostics, declare_checked, fill_message, run_node
 
+NUDGE_AFTER = 1.0    # [s] wall: repeat /clock when a lockstep wait lasts this long at start-up
 COMMAND_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                          history=HistoryPolicy.KEEP_LAST)
 
@@ -82,6 +91,26 @@ def _stamp_ns(stamp):
     return stamp.sec * 1_000_000_000 + stamp.nanosec
 
 
+def _order(item):
+    return item[0], item[1]
+
+
+def _text(v):
+    v = np.atleast_1d(v)
+    return f'{v[0]:g}' if v.size == 1 else '[' + ', '.join(f'{x:g}' for x in v) + ']'
+
+
+def _yaml_text(name, value):
+    """Override values that ROS parameters cannot carry (lists of mappings, e.g. fault
+    windows) come as YAML text."""
+    if isinstance(value, str) and value.lstrip()[:1] in ('[', '{'):
+        try:
+            return yaml.safe_load(value)
+        except yaml.YAMLError as e:
+            raise ParameterError(name, value, f'YAML text ({e})')
+    return value
+
+
 class Plant(Node):
     def __init__(self):
         super().__init__('plant', automatically_declare_parameters_from_overrides=True)
@@ -99,6 +128,8 @@ class Plant(Node):
         lockstep_period = declare_checked(self, 'lockstep_period', 0.1, low=0.0, low_open=True)
         self.lockstep_timeout = declare_checked(self, 'lockstep_timeout', 5.0, low=0.0,
                                                 low_open=True)
+        command_timeout = declare_checked(self, 'command_timeout', 1.0, low=0.0)
+        self.command_timeout_ns = int(round(command_timeout * 1e9))
         self.wait_for_node = declare_checked(self, 'wait_for_node', '')
         self.startup_timeout = declare_checked(self, 'startup_timeout', 30.0, low=0.0)
         env_text = declare_checked(self, 'environment', '')
@@ -107,7 +138,7 @@ class Plant(Node):
         overrides = {}
         for prefix in ('model', 'sensors'):
             for name, p in self.get_parameters_by_prefix(prefix).items():
-                overrides[f'{prefix}.{name}'] = p.value
+                overrides[f'{prefix}.{name}'] = _yaml_text(f'{prefix}.{name}', p.value)
         initial = {n: p.value for n, p in self.get_parameters_by_prefix('initial').items()}
         try:
             environment = yaml.safe_load(env_text) if env_text else {}
@@ -134,6 +165,7 @@ class Plant(Node):
         self.state_pub = self.create_publisher(VesselState, 'state', RELIABLE)
         self.act_pub = self.create_publisher(ActuatorState, 'actuators', RELIABLE)
         self.sensor_pubs = {}
+        self._faulted = {}         # sensor name -> fault kind in force
         for name, sensor in sim.sensors.items():
             msg_type = ros_convert.MESSAGE_TYPES[sensor.type]
             self.sensor_pubs[name] = (self.create_publisher(msg_type, sensor.topic, RELIABLE),
@@ -147,18 +179,26 @@ class Plant(Node):
         self.pending = {}          # topic -> [(stamp_ns, seq, values)]
         self.latest_stamp = {}     # topic -> newest stamp received (lockstep bookkeeping)
         self.applied_stamp = {}
+        self.heard_stamp = {}      # topic -> newest accepted command received over ROS
+        self.stale = set()         # topics whose commands timed out (safe command in force)
+        self.absent = set()        # lockstep topics not waited for since a lockstep timeout
+        self._nudge = True         # until the first lockstep round completes (start-up losses)
         self._seq = 0
         for topic, (msg_type, names, extract) in COMMAND_TOPICS.items():
             if any(n in fields for n in names):
-                self.create_subscription(msg_type, topic,
-                                         lambda m, tp=topic, ex=extract: self._on_command(tp, m, ex),
-                                         COMMAND_QOS)
+                self.create_subscription(
+                    msg_type, topic,
+                    lambda m, tp=topic, ex=extract: self._on_command(tp, m, ex, live=True),
+                    COMMAND_QOS)
                 self.pending[topic] = []
         self._load_timeline(timeline_text)
         for topic in self.lockstep_topics:
             if topic not in self.pending:
                 raise ParameterError('lockstep_topics', topic,
                                      'command topics of this vessel: ' + ', '.join(self.pending))
+        # Between lockstep waits the executor is only polled when a command may arrive there:
+        # a topic nobody waits for, or a lockstep topic whose controller went quiet.
+        self.free_topics = [t for t in self.pending if t not in self.lockstep_topics]
         self.get_logger().info(
             f'{vessel}: dt {sim.dt:g} s, {len(sim.sensors)} sensors, mode {self.mode}'
             + (f', lockstep on {self.lockstep_topics}' if self.lockstep_topics else ''))
@@ -191,7 +231,7 @@ class Plant(Node):
             msg.header.stamp = ros_convert.time_msg(int(round(t * 1e9)))
             self._on_command(topic, msg, extract)
 
-    def _on_command(self, topic, msg, extract):
+    def _on_command(self, topic, msg, extract, live=False):
         fields = self.sim.model.command_fields
         try:
             values = {k: v for k, v in extract(msg).items() if k in fields}
@@ -209,19 +249,42 @@ class Plant(Node):
         for note in notes:
             self.diag.report(f'clamped {topic}', note, stamp=ros_convert.time_msg(self.sim.t_ns))
         self._seq += 1
-        self.pending[topic].append((stamp, self._seq, accepted))
+        bisect.insort(self.pending[topic], (stamp, self._seq, accepted), key=_order)
         self.latest_stamp[topic] = max(self.latest_stamp.get(topic, -1), stamp)
+        if live:
+            self.heard_stamp[topic] = max(self.heard_stamp.get(topic, -1), stamp)
+            self.absent.discard(topic)
 
     def _apply_due_commands(self):
         t_ns = self.sim.t_ns
         for topic, queue in self.pending.items():
-            if not queue:
+            if not queue or queue[0][0] > t_ns:
                 continue
-            queue.sort(key=lambda item: (item[0], item[1]))
             while queue and queue[0][0] <= t_ns:
                 stamp, _, values = queue.pop(0)
                 self.sim.cmd.update(values)
                 self.applied_stamp[topic] = stamp
+            if topic in self.stale:
+                self.stale.discard(topic)
+                self.diag.clear(f'stale {topic}')
+                self.get_logger().info(f'{topic}: commands resumed at t = {t_ns * 1e-9:.3f} s')
+        if self.command_timeout_ns:
+            self._check_stale(t_ns)
+
+    def _check_stale(self, t_ns):
+        """Topics silent for longer than command_timeout get the model's safe command."""
+        for topic, heard in self.heard_stamp.items():
+            if topic in self.stale or t_ns - heard <= self.command_timeout_ns:
+                continue
+            self.stale.add(topic)
+            names = COMMAND_TOPICS[topic][1]
+            safe = {k: np.array(v, dtype=float) for k, v in
+                    self.sim.model.safe_command(self.sim.cmd).items() if k in names}
+            self.sim.cmd.update(safe)
+            values = ', '.join(f'{k} = {_text(v)}' for k, v in safe.items())
+            self.diag.report(f'stale {topic}', f'no command for {t_ns * 1e-9 - heard * 1e-9:.2f} s '
+                             f'(command_timeout); safe command {values} until commands resume',
+                             DiagnosticStatus.WARN, ros_convert.time_msg(t_ns))
 
     # ---- outputs --------------------------------------------------------------------------
     def _publish_outputs(self):
@@ -232,9 +295,15 @@ class Plant(Node):
         if names or state_due:
             truth = sim.truth()
         for name in names:
-            meas = sim.sensors[name].sample(truth, sim.env)
+            sensor = sim.sensors[name]
+            meas = sensor.sample(truth, sim.env)
+            if sensor.status.startswith('fault:'):
+                self._report_fault(name, sensor.status[6:], stamp)
+            elif self._faulted.pop(name, None):
+                self.diag.clear(f'{name} fault')
             if meas is None:
-                self.diag.report(f'{name} dropout', 'sample lost', DiagnosticStatus.OK, stamp)
+                if sensor.status == 'dropout':
+                    self.diag.report(f'{name} dropout', 'sample lost', DiagnosticStatus.OK, stamp)
                 continue
             pub, frame = self.sensor_pubs[name]
             if hasattr(meas, 'bottom_lock'):
@@ -251,6 +320,12 @@ class Plant(Node):
                 self.diag.report(name, message, level, stamp)
         self.diag.maybe_publish(sim.t, stamp)
         self.clock_pub.publish(Clock(clock=stamp))
+
+    def _report_fault(self, name, kind, stamp):
+        """An injected fault window (sensors.<name>.faults) in force: one WARN per sample."""
+        self._faulted[name] = kind
+        what = 'no samples' if kind == 'dropout' else 'the last sample repeated'
+        self.diag.report(f'{name} fault', f'injected {kind}: {what}', DiagnosticStatus.WARN, stamp)
 
     def _publish_velocity(self, name, pub, frame, stamp, meas):
         if meas.bottom_lock:
@@ -294,7 +369,7 @@ class Plant(Node):
             if self.mode == 'lockstep':
                 if self.lockstep_topics and self.sim.k % self.lockstep_every == 0:
                     self._wait_for_commands(executor)
-                else:
+                elif self.free_topics or self.absent or not self.lockstep_topics:
                     self._drain(executor)
             else:
                 target = wall0 + (self.sim.k + 1) * self.sim.dt / self.rate
@@ -315,21 +390,28 @@ class Plant(Node):
     def _wait_for_commands(self, executor):
         t_ns = self.sim.t_ns
         deadline = time.monotonic() + self.lockstep_timeout
-        nudge = time.monotonic() + 0.25
+        nudge = time.monotonic() + NUDGE_AFTER
         while rclpy.ok():
-            missing = [tp for tp in self.lockstep_topics if self.latest_stamp.get(tp, -1) < t_ns]
+            missing = [tp for tp in self.lockstep_topics
+                       if tp not in self.absent and self.latest_stamp.get(tp, -1) < t_ns]
             if not missing:
+                self._nudge = False
                 return
             now = time.monotonic()
             if now >= deadline:
+                self.absent.update(missing)
+                self._nudge = True
                 self.diag.report('lockstep timeout', f'no {", ".join(missing)} for t = '
                                  f'{t_ns * 1e-9:.3f} s within {self.lockstep_timeout:g} s; '
-                                 'going on with the last commands', DiagnosticStatus.WARN,
-                                 ros_convert.time_msg(t_ns))
+                                 'going on without waiting for it until it is heard again',
+                                 DiagnosticStatus.WARN, ros_convert.time_msg(t_ns))
                 return
-            if now >= nudge:   # a message may have been lost at start-up: ask again
+            # Only before the first completed round or after a timeout may a tick have been
+            # lost (endpoints still matching): ask again. A nudge during normal running would
+            # put a timing-dependent duplicate /clock in the bag.
+            if self._nudge and now >= nudge:
                 self.clock_pub.publish(Clock(clock=ros_convert.time_msg(t_ns)))
-                nudge = now + 0.25
+                nudge = now + NUDGE_AFTER
             executor.spin_once(timeout_sec=0.01)
 
     def _wait_for_graph(self, executor):
