@@ -6,10 +6,12 @@
 - `sim_time_param`: nodes run on /clock by default (DESIGN.md section 3, "Time").
 """
 import math
+import re
 import sys
 
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.exceptions import InvalidParameterTypeException
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, ReliabilityPolicy, HistoryPolicy, DurabilityPolicy
 
@@ -30,7 +32,12 @@ def declare_checked(node, name, default, low=None, high=None, choices=None, low_
         if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
             value = float(value)
     else:
-        value = node.declare_parameter(name, default).value
+        try:
+            value = node.declare_parameter(name, default).value
+        except InvalidParameterTypeException as e:   # e.g. a string given for a number
+            given = re.search(r" to '(.*)' of type", str(e))
+            raise ParameterError(name, given.group(1) if given else None,
+                                 f'a {type(default).__name__} like {default!r}') from None
     if choices is not None:
         if value not in choices:
             raise ParameterError(name, value, 'one of ' + ', '.join(map(str, choices)))
