@@ -1,0 +1,91 @@
+"""Lockstep runs are reproducible: same seed -> the same bytes on every topic; another seed ->
+only what the sensor noise touches changes.
+
+Each vessel's scenario runs as `scripts/run` would (recorder, controllers, plant as processes, in
+a ROS domain of its own) and the bags are compared as raw CDR payloads, per topic, in log order.
+"""
+import collections
+import os
+import subprocess
+
+import pytest
+
+from graph import ROOT, RosGraph
+from vessel_sim.bag.reader import Bag
+
+# (scenario, overrides): a short closed loop per vessel
+CASES = {
+    'rov': ('rov_station_keeping', ['duration=20']),
+    'submarine': ('submarine_s9_depth_keeping', ['duration=10']),
+    'ship': ('ship_heading_30stbd_22kn', ['duration=20']),
+    'hydrofoil': ('hydrofoil_s1_height_step_up', ['duration=4']),
+}
+WALL_CLOCK_TOPICS = {'/rosout'}      # log records carry wall-clock times
+
+
+@pytest.fixture(scope='module')
+def runs(tmp_path_factory):
+    """run(vessel, seed, copy) -> {topic: [payload bytes]}; each (vessel, seed, copy) is one
+    separate run, made once per module."""
+    cache = {}
+
+    def run(vessel, seed, copy=0):
+        if (vessel, seed, copy) not in cache:
+            scenario, sets = CASES[vessel]
+            tmp = tmp_path_factory.mktemp(f'{vessel}-{seed}-{copy}')
+            out = tmp / 'run'
+            args = [os.path.join(ROOT, 'scripts', 'run'), scenario, '--out', str(out),
+                    '--set', f'seed={seed}', '--set', 'metrics=null', '--set', 'plots=null']
+            for s in sets:
+                args += ['--set', s]
+            proc = subprocess.run(args, env=RosGraph(tmp).env, capture_output=True, text=True,
+                                  timeout=240)
+            assert proc.returncode == 0, proc.stderr[-2000:]
+            cache[vessel, seed, copy] = payloads(out / 'bag')
+        return cache[vessel, seed, copy]
+    return run
+
+
+def payloads(bag):
+    topics = collections.defaultdict(list)
+    for _, topic, data in Bag(bag).messages():
+        if topic not in WALL_CLOCK_TOPICS:
+            topics[topic].append(bytes(data))
+    return dict(topics)
+
+
+def differences(a, b):
+    """Topics whose payload sequences differ, with the index of the first difference."""
+    out = {}
+    for topic in sorted(set(a) | set(b)):
+        x, y = a.get(topic, []), b.get(topic, [])
+        if x != y:
+            first = next((i for i, (u, v) in enumerate(zip(x, y)) if u != v), min(len(x), len(y)))
+            out[topic] = f'{len(x)} vs {len(y)} messages, first difference at #{first}'
+    return out
+
+
+@pytest.mark.parametrize('vessel', list(CASES))
+def test_same_seed_same_bytes_on_every_topic(runs, vessel):
+    first, second = runs(vessel, 1, copy=0), runs(vessel, 1, copy=1)
+    assert differences(first, second) == {}
+    # the comparison covers the whole graph: plant outputs, commands, clock, diagnostics
+    ns = '/' + vessel
+    assert {'/clock', '/diagnostics', f'{ns}/odom', f'{ns}/state', f'{ns}/actuators'} <= set(first)
+    assert any(t.startswith(f'{ns}/cmd/') for t in first)
+    assert all(len(v) > 0 for v in first.values())
+
+
+def test_other_seed_changes_only_the_noise(runs):
+    a, b = runs('rov', 1), runs('rov', 2)
+    assert set(a) == set(b)
+    # sensor samples differ from the first one on (the noise)
+    for topic in ('/rov/imu/data', '/rov/pressure', '/rov/dvl', '/rov/range', '/rov/altitude'):
+        assert a[topic][0] != b[topic][0], topic
+    # the same start, the same time base, the same setpoint
+    for topic in ('/rov/odom', '/rov/state'):
+        assert a[topic][0] == b[topic][0], topic
+    assert a['/clock'] == b['/clock']
+    assert a['/rov/setpoint/pose'] == b['/rov/setpoint/pose']
+    # the controller sees other samples, so the closed loop takes another path
+    assert a['/rov/odom'][-1] != b['/rov/odom'][-1]
