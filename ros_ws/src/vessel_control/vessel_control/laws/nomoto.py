@@ -5,7 +5,6 @@ Signs: delta is the actual rudder angle in the ROS convention (positive turns th
 starboard), so K > 0; r positive to starboard. Nomoto constants scale with speed as K = K' U/L,
 T = T' L/U (container_ship.md 7.5), so one (K', T') pair covers the speed range.
 """
-import math
 from dataclasses import dataclass
 
 import numpy as np

@@ -159,7 +159,7 @@ class HydrofoilModel(VesselModel):
     def derivatives(self, t, x, cmd, env):
         nu = x[6:12]
         force, moment, _, _ = self.forces(t, x, cmd, env)
-        u, p, q, r = nu[0], nu[3], nu[4], nu[5]
+        u, q, r = nu[0], nu[4], nu[5]
         xdot = np.zeros_like(x)
         xdot[0:6] = kinematics(x[0:6], nu)
         # the listing's rigid-body equations (constant speed, no gyroscopic or Ixz terms)

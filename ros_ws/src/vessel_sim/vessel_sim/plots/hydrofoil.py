@@ -4,15 +4,10 @@
 angles [deg] against time, as Figs. 15-30 of the thesis. `seaway` (P-W1, P-W2): the same plus
 the vertical acceleration at the CG and the bow [g] and the foil submergences [ft].
 """
-import os
+import numpy as np
 
-import matplotlib
-
-matplotlib.use('Agg')
-import matplotlib.pyplot as plt  # noqa: E402  (after the backend choice)
-import numpy as np  # noqa: E402
-
-from ..metrics import hydrofoil as hm  # noqa: E402
+from ..metrics import hydrofoil as hm
+from .figure import plt, save
 
 FT = 0.3048
 G = 9.80665
@@ -82,8 +77,4 @@ def _flaps(ax, series, scenario):
 
 
 def _save(fig, out_dir, scenario, what):
-    fig.tight_layout()
-    path = os.path.join(out_dir, f"{scenario.get('name', 'hydrofoil')}_{what}.png")
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return save(fig, out_dir, f"{scenario.get('name', 'hydrofoil')}_{what}.png", dpi=100)

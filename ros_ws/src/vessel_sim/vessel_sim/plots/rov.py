@@ -1,12 +1,8 @@
 """ROV station-keeping plots: track, true errors, thrusts (matplotlib, no ROS)."""
-import os
+import numpy as np
 
-import matplotlib
-matplotlib.use('Agg')
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from ..metrics.rov import heading_from_odom, setpoint_from_scenario  # noqa: E402
+from ..metrics.rov import heading_from_odom, setpoint_from_scenario
+from .figure import plt, save
 
 
 def station_keeping(series, scenario, out_dir):
@@ -27,7 +23,7 @@ def station_keeping(series, scenario, out_dir):
     ax.set_title(f"{scenario['name']}: horizontal track")
     ax.legend(loc='best')
     ax.grid(True, alpha=0.3)
-    paths.append(_save(fig, out_dir, 'track.png'))
+    paths.append(save(fig, out_dir, 'track.png'))
 
     hdg_err = np.degrees((heading_from_odom(odom) - heading0 + np.pi) % (2 * np.pi) - np.pi)
     fig, axes = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
@@ -44,7 +40,7 @@ def station_keeping(series, scenario, out_dir):
         a.axvline(30.0, color='grey', ls=':', lw=1)
     axes[0].legend(loc='best')
     axes[0].set_title('true errors (from odom); dotted: end of the 30 s settling time')
-    paths.append(_save(fig, out_dir, 'errors.png'))
+    paths.append(save(fig, out_dir, 'errors.png'))
 
     act = series.get(f'{ns}/actuators')
     if act is not None:
@@ -56,13 +52,6 @@ def station_keeping(series, scenario, out_dir):
         ax.legend(loc='best', ncol=4)
         ax.grid(True, alpha=0.3)
         ax.set_title('thrusters')
-        paths.append(_save(fig, out_dir, 'thrusts.png'))
+        paths.append(save(fig, out_dir, 'thrusts.png'))
     return paths
 
-
-def _save(fig, out_dir, name):
-    path = os.path.join(out_dir, name)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path

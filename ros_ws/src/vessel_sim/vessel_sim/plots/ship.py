@@ -2,15 +2,11 @@
 histories a naval architect reads (heading, rate of turn, rudder, speed, shaft). Matplotlib Agg,
 no ROS; signature (series, scenario, out_dir) -> [png paths]."""
 import math
-import os
 
-import matplotlib
+import numpy as np
 
-matplotlib.use('Agg')
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from ..metrics import ship as metrics  # noqa: E402
+from ..metrics import ship as metrics
+from .figure import plt, save
 
 # plan-view outline in ship lengths / beams (bow at +0.5 L), body FRD x, y
 _OUTLINE_X = np.array([0.5, 0.42, 0.3, -0.4, -0.5, -0.5, -0.4, 0.3, 0.42, 0.5])
@@ -46,9 +42,7 @@ def track(series, scenario, out_dir):
     ax.set_ylabel('north [m]')
     ax.set_title(scenario.get('description', 'track')[:90], fontsize=8)
     ax.grid(True, lw=0.3)
-    path = os.path.join(out_dir, 'track.png')
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = save(fig, out_dir, 'track.png')
     return path
 
 
@@ -68,10 +62,7 @@ def histories(series, scenario, out_dir):
         ax.set_ylabel(label, fontsize=8)
         ax.grid(True, lw=0.3)
     axes[-1].set_xlabel('time [s]')
-    path = os.path.join(out_dir, 'histories.png')
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = save(fig, out_dir, 'histories.png')
     return path
 
 
@@ -90,7 +81,5 @@ def spiral(series, scenario, out_dir):
     ax.axhline(0.0, color='k', lw=0.5)
     ax.axvline(0.0, color='k', lw=0.5)
     ax.grid(True, lw=0.3)
-    path = os.path.join(out_dir, 'spiral.png')
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = save(fig, out_dir, 'spiral.png')
     return [path, histories(series, scenario, out_dir)]

@@ -4,15 +4,10 @@
 [deg] (Figs II-4..13, III-8..27). `trim`: the same plus the three tank contents [lb] with the pump
 line-up, and the trim controller's heave-velocity and pitch-rate errors (Figs IV-2..16).
 """
-import os
+import numpy as np
 
-import matplotlib
-
-matplotlib.use('Agg')
-import matplotlib.pyplot as plt  # noqa: E402  (after the backend choice)
-import numpy as np  # noqa: E402
-
-from ..metrics import submarine as sm  # noqa: E402
+from ..metrics import submarine as sm
+from .figure import plt, save
 
 FT = 0.3048
 
@@ -70,10 +65,6 @@ def _response(axes, series, scenario):
 
 
 def _save(fig, out_dir, scenario, what):
-    fig.tight_layout()
-    path = os.path.join(out_dir, f"{scenario.get('name', 'submarine')}_{what}.png")
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return save(fig, out_dir, f"{scenario.get('name', 'submarine')}_{what}.png", dpi=100)
 
 
