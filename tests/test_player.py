@@ -151,3 +151,11 @@ def test_unreadable_bag_is_one_line(graph, tmp_path):
     assert proc.wait(30) == 1
     text = graph.output(proc)
     assert 'junk.mcap' in text and 'bad magic' in text and 'Traceback' not in text
+
+
+def test_lockstep_topic_unknown_to_the_bag_is_one_line(graph, tmp_path):
+    write_run(str(tmp_path / 'bag'), seconds=0.2)
+    proc = graph.start('vessel_sim', 'player', str(tmp_path / 'bag'), '--lockstep', '/nope')
+    assert proc.wait(30) == 2
+    text = graph.output(proc)
+    assert '--lockstep /nope' in text and 'Traceback' not in text

@@ -51,6 +51,9 @@ def test_same_model_and_seed_reproduce_the_trajectory(recorded):
     common, ia, ib = np.intersect1d(np.round(a['t'] * 1e9), np.round(b['t'] * 1e9),
                                     return_indices=True)
     assert len(common) >= 0.9 * (31 * 50 + 1)
+    commands = read_series(str(run / 'bag'), ['/rov/cmd/thrusters'])['/rov/cmd/thrusters']
+    assert len(np.unique(commands['t'])) == 311, \
+        'the recording misses thruster commands: it cannot be replayed exactly'
     for f in ('north', 'east', 'down'):
         np.testing.assert_allclose(b[f][ib], a[f][ia], rtol=0, atol=1e-6)
 
@@ -77,7 +80,7 @@ def test_controller_replay_reproduces_the_recorded_commands(recorded):
     run, env = recorded
     out = run.parent / 'replay_controller'
     res = script('replay', 'controller', run, '--node', 'vessel_control/station_keeping',
-                 '--rate', '2', '--out', out, env=env)
+                 '--out', out, env=env)
     assert res.returncode == 0, res.stdout[-2000:] + res.stderr[-2000:]
     topic = '/rov/cmd/wrench'
     a, b = read_series(str(run / 'bag'), [topic])[topic], read_series(str(out / 'bag'),
@@ -86,11 +89,14 @@ def test_controller_replay_reproduces_the_recorded_commands(recorded):
     np.testing.assert_allclose(np.unique(b['t']), np.arange(311) * 0.1, atol=1e-9)
     _, ia, ib = np.intersect1d(np.round(a['t'] * 1e9), np.round(b['t'] * 1e9),
                                return_indices=True)
-    first = a['t'][ia] <= 10.0
-    assert first.sum() == 101
+    # Same inputs at the same ticks, same law: the same commands, up to the first lockstep
+    # nudge of the recorded run (a repeated /clock: the live controllers were late there).
+    # After it the station keeping can diverge, live as well as replayed (reported).
+    clock = read_series(str(run / 'bag'), ['/clock'])['/clock']['t']
+    stamps, counts = np.unique(np.round(clock * 1e9), return_counts=True)
+    until = stamps[counts > 1][0] * 1e-9 if (counts > 1).any() else 31.0
+    first = a['t'][ia] < until
+    assert first.sum() >= 20, f'first nudge at {until} s: too early to compare'
     for field in ('wrench.force.x', 'wrench.force.y', 'wrench.force.z', 'wrench.torque.z'):
-        # same inputs at the same ticks, same law: the same commands. Checked over the first
-        # 10 s: later, the station keeping (live as well as replayed) can diverge at some
-        # tick, as two identical live runs do (reported: order of same-stamp samples).
         np.testing.assert_allclose(b[field][ib][first], a[field][ia][first], rtol=0,
                                    atol=1e-6, err_msg=field)

@@ -3,6 +3,7 @@
     ros2 run vessel_sim player BAG [--rate 2.0] [--start-offset S] [--duration S]
         [--topics /a /b] [--regex RE] [--exclude RE] [--remap /a:=/b ...] [--loop]
         [--start-paused] [--clock-rate HZ] [--delay S] [--wait-for TOPIC ...]
+        [--lockstep TOPIC ... [--lockstep-period S]]
 
 BAG is a bag directory or an .mcap file, written by this project's recorder or by any other
 rosbag2-compatible tool (rosbag2, rosbags, mcap-ros2). Messages are republished as recorded
@@ -11,6 +12,8 @@ rosbag2-compatible tool (rosbag2, rosbags, mcap-ros2). Messages are republished 
 100) on exact multiples of the period. Pause/resume: services ~/set_paused (std_srvs/SetBool),
 ~/pause and ~/resume (std_srvs/Trigger). A truncated or damaged bag is reported (one line per
 problem, naming the file) and what can be read is still played; the exit code is then 1.
+--lockstep makes playback deterministic for a node under test: after each tick it waits for
+that node's answers, as a lockstep plant waits for its controllers (scripts/replay controller).
 """
 import argparse
 import sys
@@ -26,6 +29,7 @@ from std_srvs.srv import SetBool, Trigger
 
 from ..bag.playback import PlaybackClock, parse_remaps, schedule, select_topics
 from ..bag.reader import Bag, BagReadError
+from ..bag.stamps import cdr_stamp_ns
 from .common import CLOCK_QOS
 from .recorder import message_class
 
@@ -47,6 +51,12 @@ def parse_args(argv):
     p.add_argument('--clock-rate', type=float, default=100.0,
                    help='[Hz] of generated /clock when the bag has none (0: no /clock)')
     p.add_argument('--delay', type=float, default=0.0, help='[s] wall time before playing')
+    p.add_argument('--lockstep', nargs='+', default=[], metavar='TOPIC',
+                   help='after each /clock tick on a multiple of --lockstep-period, wait '
+                        'until each TOPIC has a message stamped >= the tick (a controller '
+                        'under test answering), as a lockstep plant does')
+    p.add_argument('--lockstep-period', type=float, default=0.1, help='[s] of bag time')
+    p.add_argument('--lockstep-timeout', type=float, default=5.0, help='[s] wall time')
     p.add_argument('--wait-for', nargs='+', default=[], metavar='TOPIC',
                    help='wait (up to 30 s) until each of these output topics has a subscriber')
     args = p.parse_args(argv)
@@ -56,6 +66,8 @@ def parse_args(argv):
         p.error('--start-offset and --duration must be >= 0')
     if args.clock_rate < 0.0:
         p.error('--clock-rate must be >= 0')
+    if not args.lockstep_period > 0.0 or not args.lockstep_timeout > 0.0:
+        p.error('--lockstep-period and --lockstep-timeout must be > 0')
     try:
         args.remap = parse_remaps(args.remap)
     except ValueError as err:
@@ -104,6 +116,39 @@ class Player(Node):
         self.timeline = None
         self.paused_request = args.start_paused
         self.played = 0
+        self.answered = {}           # lockstep topic -> newest stamp received
+        self.lockstep_period_ns = int(round(args.lockstep_period * 1e9))
+        for topic in args.lockstep:
+            self._answer_subscription(topic)
+
+    def _answer_subscription(self, topic):
+        type_name = self.bag.topics[topic].type if topic in self.bag.topics else None
+        if type_name is None:
+            raise BagReadError(f'--lockstep {topic}: not a topic of the bag, its type unknown')
+        self.answered[topic] = -1
+
+        def on_answer(data):
+            stamp = cdr_stamp_ns(data)
+            if stamp is not None:
+                self.answered[topic] = max(self.answered[topic], stamp)
+        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                         history=HistoryPolicy.KEEP_LAST)
+        self.create_subscription(message_class(type_name), topic, on_answer, qos, raw=True)
+
+    def _wait_answers(self, executor, t_ns):
+        """Lockstep: until every --lockstep topic answered tick t_ns (or the timeout)."""
+        if not self.answered or t_ns % self.lockstep_period_ns:
+            return
+        deadline = time.monotonic() + self.args.lockstep_timeout
+        while rclpy.ok():
+            late = [tp for tp, stamp in self.answered.items() if stamp < t_ns]
+            if not late:
+                return
+            if time.monotonic() >= deadline:
+                self.get_logger().warning(f'lockstep: no {", ".join(late)} for t = '
+                                          f'{t_ns * 1e-9:.3f} s; going on')
+                return
+            executor.spin_once(timeout_sec=0.01)
 
     # -- pause / resume ------------------------------------------------------------------------
     def _apply_pause(self, pause):
@@ -153,6 +198,8 @@ class Player(Node):
                 else:
                     self.pubs[topic].publish(data)
                     self.played += 1
+                if topic is None or topic == '/clock':
+                    self._wait_answers(executor, t_ns)
             if not args.loop:
                 break
             self.timeline.restart(start, time.monotonic())
@@ -214,12 +261,15 @@ def main(argv=None):
             print(f'{PROG}: no subscriber on {" ".join(args.wait_for)} after 30 s; playing',
                   file=sys.stderr)
         node.play(executor)
+    except BagReadError as err:
+        print(f'{PROG}: {err}', file=sys.stderr)
+        code = 2
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
         for problem in bag.problems[reported:]:    # found while playing
             print(f'{PROG}: {problem}', file=sys.stderr)
-        if bag.problems:
+        if bag.problems and code == 0:
             code = 1
         if node is not None:
             node.destroy_node()

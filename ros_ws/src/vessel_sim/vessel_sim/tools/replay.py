@@ -8,7 +8,8 @@
     scripts/replay controller RUN --node PKG/EXECUTABLE [--param name=value ...] [--rate R]
         [--out DIR]
         Re-drive a controller: the player feeds it the bag's sensor topics, setpoints and /clock
-        (everything but cmd/*, /diagnostics, /rosout); its commands are recorded. Its node
+        (everything but cmd/*, /diagnostics, /rosout) in lockstep with it (after each of its
+        ticks the player waits for its commands); its commands are recorded. Its node
         parameters come from the scenario's entry for that executable, then --param.
 
 RUN is a run directory of scripts/run (bag/ and scenario.yaml) or a bag directory (then
@@ -31,7 +32,7 @@ from ..bag.stamps import cdr_stamp_ns
 from ..models.base import ParameterError
 from ..scenario import load_scenario, namespace, node_parameters, plant_parameters
 from .compare import compare_bags, exceeded, print_report
-from .run import Graph, ros_args, wait_for_recorder
+from .run import Graph, controller_topics, ros_args, wait_for_recorder
 
 STATE_FIELDS_12 = ('north', 'east', 'down', 'roll', 'pitch', 'heading', 'u', 'v', 'w', 'p', 'q',
                    'r')
@@ -65,6 +66,13 @@ def recorded_commands(bag, ns):
         if topic in bag.topics:
             out[topic] = [(cdr_stamp_ns(data), data) for _, _, data in bag.messages([topic])]
     return {t: c for t, c in out.items() if c}
+
+
+def prepare_out(out):
+    if os.path.exists(os.path.join(out, 'bag')):
+        raise FileNotFoundError(f'{out}/bag exists already: choose another --out')
+    os.makedirs(os.path.join(out, 'logs'), exist_ok=True)
+    return out
 
 
 def default_out(kind, scenario):
@@ -121,8 +129,7 @@ def replay_plant(a):
     sc['nodes'], sc['setpoints'], sc['mode'] = [], [], 'lockstep'
     sc['lockstep_topics'] = sorted(t[len(ns) + 1:] for t in commands)
     sc['replay_of'] = src_bag
-    out = os.path.abspath(a.out or default_out('plant', scenario))
-    os.makedirs(os.path.join(out, 'logs'), exist_ok=True)
+    out = prepare_out(os.path.abspath(a.out or default_out('plant', scenario)))
     with open(os.path.join(out, 'scenario.yaml'), 'w') as f:
         yaml.safe_dump(sc, f, sort_keys=False)
     period_ns = int(round(1e9 / float(sc['control_rate'])))
@@ -168,9 +175,7 @@ def replay_controller(a):
             raise ParameterError('--param', item, 'name=value')
         params[key] = yaml.safe_load(text)
     bag = Bag(src_bag)
-    outputs = sorted(t for t in bag.topics if t.startswith(f'{ns}/cmd/'))
-    out = os.path.abspath(a.out or default_out('controller', scenario))
-    os.makedirs(os.path.join(out, 'logs'), exist_ok=True)
+    out = prepare_out(os.path.abspath(a.out or default_out('controller', scenario)))
     with open(os.path.join(out, 'scenario.yaml'), 'w') as f:
         yaml.safe_dump({**scenario, 'nodes': [{**entry, 'parameters': params}],
                         'replay_of': src_bag}, f, sort_keys=False)
@@ -183,13 +188,20 @@ def replay_controller(a):
                     ros_args('/', {'output': os.path.join(out, 'bag'), 'all': True}))
         graph.start('controller', package, executable, ros_args(ns, params))
         deadline = time.monotonic() + 20.0
-        while time.monotonic() < deadline and \
-                (entry.get('name') or executable, ns) not in node.get_node_names_and_namespaces():
-            rclpy.spin_once(node, timeout_sec=0.1)
-        time.sleep(1.0)           # its subscriptions matched and the recorder discovered it
+        answers = []
+        while not answers and time.monotonic() < deadline:   # its publishers, once discovered
+            answers = [t for t in controller_topics(node, ns, [entry.get('name') or executable])
+                       if t in bag.topics]
+        if not answers:
+            raise BagReadError(f'{src_bag}: {executable} publishes no topic of the bag '
+                               'to compare with')
+        wait_for_recorder(node, answers)
+        time.sleep(1.0)           # its own subscriptions finish matching the player's topics
+        period = 1.0 / float(params.get('rate', scenario['control_rate']))
         player = graph.start('player', 'vessel_sim', 'player',
                              [src_bag, '--exclude', r'(/cmd/|^/diagnostics$|^/rosout$)',
-                              '--rate', str(a.rate), '--wait-for', '/clock', '--delay', '1.0'])
+                              '--rate', str(a.rate), '--wait-for', '/clock', '--delay', '1.0',
+                              '--lockstep', *answers, '--lockstep-period', repr(period)])
         while player.poll() is None:
             rclpy.spin_once(node, timeout_sec=0.1)
             if graph.failed():
@@ -200,7 +212,7 @@ def replay_controller(a):
         graph.stop()
         node.destroy_node()
         rclpy.try_shutdown()
-    return out, failed, src_bag, outputs
+    return out, failed, src_bag, answers
 
 
 def main(argv=None):
@@ -212,7 +224,8 @@ def main(argv=None):
                     help='override a scenario entry for the replay (e.g. model.mass_surge=120)')
     ap.add_argument('--node', default=None, help='controller mode: PACKAGE/EXECUTABLE')
     ap.add_argument('--param', action='append', default=[], metavar='NAME=VALUE')
-    ap.add_argument('--rate', type=float, default=1.0, help='controller mode: playback rate')
+    ap.add_argument('--rate', type=float, default=20.0,
+                    help='controller mode: playback rate limit (lockstep with the controller)')
     ap.add_argument('--out', default=None)
     a = ap.parse_args(argv)
     if a.mode == 'controller' and not a.node:
