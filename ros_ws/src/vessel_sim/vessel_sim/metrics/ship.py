@@ -180,19 +180,22 @@ def imo_check(length, speed, turning=None, zigzag_10=None, zigzag_20=None, stopp
     lv = length / speed
     res = {}
     if turning is not None:
-        res['advance_L'] = (turning['advance_L'], 4.5)
-        res['tactical_diameter_L'] = (turning['tactical_diameter_L'], 5.0)
+        res['advance_L'] = (turning.get('advance_L'), 4.5)
+        res['tactical_diameter_L'] = (turning.get('tactical_diameter_L'), 5.0)
     if zigzag_10 is not None:
         first = 10.0 if lv < 10.0 else (20.0 if lv >= 30.0 else 5.0 + 0.5 * lv)
         second = 25.0 if lv < 10.0 else (40.0 if lv >= 30.0 else 17.5 + 0.75 * lv)
-        res['initial_turning_distance_L'] = (zigzag_10['initial_turning_distance_L'], 2.5)
-        res['zigzag_10_first_overshoot_deg'] = (zigzag_10['first_overshoot_deg'], first)
-        res['zigzag_10_second_overshoot_deg'] = (zigzag_10['second_overshoot_deg'], second)
+        res['initial_turning_distance_L'] = (zigzag_10.get('initial_turning_distance_L'), 2.5)
+        res['zigzag_10_first_overshoot_deg'] = (zigzag_10.get('first_overshoot_deg'), first)
+        res['zigzag_10_second_overshoot_deg'] = (zigzag_10.get('second_overshoot_deg'), second)
     if zigzag_20 is not None:
-        res['zigzag_20_first_overshoot_deg'] = (zigzag_20['first_overshoot_deg'], 25.0)
+        res['zigzag_20_first_overshoot_deg'] = (zigzag_20.get('first_overshoot_deg'), 25.0)
     if stopping is not None:
-        res['track_reach_L'] = (stopping['track_reach_L'], 15.0)
-    return {k: {'value': v, 'limit': lim, 'passed': bool(v <= lim)} for k, (v, lim) in res.items()}
+        res['track_reach_L'] = (stopping.get('track_reach_L'), 15.0)
+    # a measure the run did not reach (e.g. a shortened zig-zag) is reported, not judged
+    return {k: {'value': v, 'limit': lim,
+                'passed': None if v is None or math.isnan(v) else bool(v <= lim)}
+            for k, (v, lim) in res.items()}
 
 
 # ---- scenario entry points (series, scenario) -> dict --------------------------------------

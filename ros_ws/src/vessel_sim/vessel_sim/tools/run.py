@@ -12,6 +12,7 @@ import argparse
 import datetime
 import importlib
 import json
+import math
 import os
 import signal
 import subprocess
@@ -175,8 +176,21 @@ def summarise(scenario, bag, out_dir, wall):
         plots = _call(scenario['plots'], series, scenario, out_dir)
     summary['plots'] = [os.path.basename(p) for p in plots]
     with open(os.path.join(out_dir, 'summary.json'), 'w') as f:
-        json.dump(summary, f, indent=2, sort_keys=False)
+        json.dump(_json_safe(summary), f, indent=2, sort_keys=False, allow_nan=False)
     return summary
+
+
+def _json_safe(v):
+    """Strict JSON: numpy scalars to Python, NaN/inf (a measure not reached) to null."""
+    if isinstance(v, dict):
+        return {str(k): _json_safe(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_json_safe(x) for x in v]
+    if hasattr(v, 'item') and not isinstance(v, (str, bytes)):
+        v = v.item()
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    return v
 
 
 def _call(ref, *args):
