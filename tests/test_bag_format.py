@@ -11,7 +11,6 @@ import yaml
 from rosbags.rosbag2 import Reader
 from rosbags.rosbag2.storage_mcap import McapReader
 from rosbags.typesys import Stores, get_typestore, get_types_from_msg
-from pathlib import Path
 
 from vessel_sim.bag import msgdefs
 from vessel_sim.bag.reader import Bag, BagReadError

@@ -1,7 +1,6 @@
 """The player as a process: /clock and stamps as in the bag, rate factor, generated clock,
 filter/remap, pause/resume, bags written by rosbags, damaged bags."""
 import os
-import time
 
 import numpy as np
 import pytest
@@ -9,8 +8,7 @@ from rosbags.rosbag2 import StoragePlugin, Writer as RosbagsWriter
 from rosbags.typesys import Stores, get_typestore
 
 from graph import RosGraph
-from test_bag_format import clock, write_run
-from vessel_sim.bag.writer import BagWriter
+from test_bag_format import write_run
 
 JAZZY = get_typestore(Stores.ROS2_JAZZY)
 pytestmark = pytest.mark.skipif('AMENT_PREFIX_PATH' not in os.environ,

@@ -146,3 +146,28 @@ def test_invalid_parameter_exits_2_naming_it(graph, tmp_path):
                       params={'output': str(tmp_path / 'b'), 'chunk_period': 2.0})
     assert rec.wait(30) == 2
     assert 'chunk_period' in graph.output(rec)
+
+
+def test_two_recordings_of_the_same_stream_hold_identical_payloads(graph, tmp_path):
+    """No wall clock or host name enters what the recorder writes: same stream, same payloads
+    per topic, and the same log times for stamped types. (A headerless message is logged at
+    the latest /clock received, which depends on the interleaving across topics.)"""
+    contents = []
+    for run in ('a', 'b'):
+        out = tmp_path / run
+        rec = start_recorder(graph, out)
+        pub = start_publisher(graph, '--steps', '200')
+        assert pub.wait(60) == 0
+        assert graph.stop(rec) == 0
+        with Reader(out) as reader:
+            per_topic = {}
+            for conn, t, raw in reader.messages():     # log-time order, stable per topic
+                per_topic.setdefault(conn.topic, []).append((t, bytes(raw)))
+        contents.append(per_topic)
+    a, b = contents
+    assert set(a) == set(b) == {'/clock', '/rov/pressure', '/rov/depth_raw'}
+    for topic in a:
+        assert [m[1] for m in a[topic]] == [m[1] for m in b[topic]], topic
+    for topic in ('/clock', '/rov/pressure'):
+        assert [m[0] for m in a[topic]] == [m[0] for m in b[topic]], topic
+    assert len(a['/rov/pressure']) == 200

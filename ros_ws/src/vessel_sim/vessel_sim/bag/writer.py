@@ -168,13 +168,6 @@ class BagWriter:
         return bool(self.split_duration_ns and f.stats.start is not None
                     and t_ns - f.stats.start >= self.split_duration_ns)
 
-    def flush(self):
-        """Close the open chunk now (e.g. when the recorder is idle)."""
-        try:
-            self.current.flush_chunk()
-        except OSError as err:
-            raise _oserror('write', self.current.path, err) from None
-
     def close(self):
         """Finish the last file and write metadata.yaml; returns the bag directory."""
         if self.closed:
