@@ -169,6 +169,11 @@ def test_channels_cdr_qos_and_type_hash(bag):
     assert qos.depth == 10 and qos.history.name == 'KEEP_LAST'
     imu_meta = channel_metadata(reader.channels[imu_conn.id].metadata)
     assert 'reliability: best_effort' in imu_meta['offered_qos_profiles']   # v9 string enums
+    clock_conn = next(c for c in reader.connections if c.topic == '/clock')
+    # no offers known: an empty YAML list (rosbag2 rejects an empty string)
+    assert channel_metadata(reader.channels[clock_conn.id].metadata)[
+        'offered_qos_profiles'] == '[]'
+    assert clock_conn.ext.offered_qos_profiles == []
     reader.close()
 
 

@@ -157,3 +157,16 @@ def test_lockstep_topic_unknown_to_the_bag_is_one_line(graph, tmp_path):
     assert proc.wait(30) == 2
     text = graph.output(proc)
     assert '--lockstep /nope' in text and 'Traceback' not in text
+
+
+def test_loop_starts_again_from_the_beginning(graph, tmp_path):
+    from rosgraph_msgs.msg import Clock
+    write_run(str(tmp_path / 'bag'), seconds=0.3)
+    box = graph.collect(Clock, '/clock', 100)
+    proc = graph.start('vessel_sim', 'player', str(tmp_path / 'bag'), '--loop',
+                       '--wait-for', '/clock', '--delay', '0.5')
+    assert graph.spin_until(lambda: sum(1 for _, m in box if t_of(m.clock) == 0) >= 3, 20)
+    graph.stop(proc)
+    stamps = [t_of(m.clock) for _, m in box]
+    first_lap = stamps[:stamps.index(0, 1)]
+    assert first_lap == [k * 10_000_000 for k in range(30)]

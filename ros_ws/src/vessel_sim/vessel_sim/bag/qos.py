@@ -44,9 +44,10 @@ def to_v9(profile):
 
 
 def profiles_yaml(profiles):
-    """The `offered_qos_profiles` channel metadata string: a YAML list ('' when empty)."""
+    """The `offered_qos_profiles` channel metadata string: a YAML list ('[]' when empty, which
+    rosbag2's decoder reads as an empty list, where it would reject an empty string)."""
     if not profiles:
-        return ''
+        return '[]'
     return yaml.safe_dump([to_v9(p) for p in profiles], default_flow_style=False,
                           sort_keys=False).strip()
 
