@@ -20,7 +20,7 @@ Parameters (validated at start; a bad one ends the node with one line naming it)
   lockstep_timeout  [s] wall time to wait before reporting and going on; a topic that timed out
                     is not waited for again until a command on it arrives (a dead controller
                     does not stall the run)
-  command_timeout   [s] sim time after the newest command received on a topic before it is
+  command_timeout   [s] sim time after the last valid command received on a topic before it is
                     reported stale on /diagnostics and the topic's fields take the model's
                     `safe_command` (0: never); the next command received ends it
   wait_for_node     name of a node (e.g. the recorder) that must subscribe to every output
@@ -150,10 +150,11 @@ class Plant(Node):
             self.sim = Simulation.from_config(vessel, seed=seed, overrides=overrides,
                                               initial=initial, environment=environment,
                                               dt=dt or None, params_file=params_file or None)
-        except (FileNotFoundError, ValueError) as e:
+        except (FileNotFoundError, ValueError, yaml.YAMLError) as e:
             if isinstance(e, ParameterError):
                 raise
-            raise ParameterError('params_file', params_file or vessel, f'a readable file ({e})')
+            text = ' '.join(str(e).split())       # a YAML error spans several lines
+            raise ParameterError('params_file', params_file or vessel, f'a readable file ({text})')
         sim = self.sim
         self.state_every = self._every('state_rate', 1.0 / state_rate)
         self.lockstep_every = self._every('lockstep_period', lockstep_period)
@@ -179,7 +180,7 @@ class Plant(Node):
         self.pending = {}          # topic -> [(stamp_ns, seq, values)]
         self.latest_stamp = {}     # topic -> newest stamp received (lockstep bookkeeping)
         self.applied_stamp = {}
-        self.heard_stamp = {}      # topic -> newest accepted command received over ROS
+        self.heard_stamp = {}      # topic -> sim time of the last accepted command over ROS
         self.stale = set()         # topics whose commands timed out (safe command in force)
         self.absent = set()        # lockstep topics not waited for since a lockstep timeout
         self._nudge = True         # until the first lockstep round completes (start-up losses)
@@ -252,7 +253,7 @@ class Plant(Node):
         bisect.insort(self.pending[topic], (stamp, self._seq, accepted), key=_order)
         self.latest_stamp[topic] = max(self.latest_stamp.get(topic, -1), stamp)
         if live:
-            self.heard_stamp[topic] = max(self.heard_stamp.get(topic, -1), stamp)
+            self.heard_stamp[topic] = self.sim.t_ns     # arrival, not stamp: no stamp fools it
             self.absent.discard(topic)
 
     def _apply_due_commands(self):
