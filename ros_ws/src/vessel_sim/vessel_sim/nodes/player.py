@@ -57,6 +57,8 @@ def parse_args(argv):
                         'under test answering), as a lockstep plant does')
     p.add_argument('--lockstep-period', type=float, default=0.1, help='[s] of bag time')
     p.add_argument('--lockstep-timeout', type=float, default=5.0, help='[s] wall time')
+    p.add_argument('--lockstep-settle', type=float, default=0.005,
+                   help='[s] wall time between the samples of a tick and the tick')
     p.add_argument('--wait-for', nargs='+', default=[], metavar='TOPIC',
                    help='wait (up to 30 s) until each of these output topics has a subscriber')
     args = p.parse_args(argv)
@@ -66,8 +68,9 @@ def parse_args(argv):
         p.error('--start-offset and --duration must be >= 0')
     if args.clock_rate < 0.0:
         p.error('--clock-rate must be >= 0')
-    if not args.lockstep_period > 0.0 or not args.lockstep_timeout > 0.0:
-        p.error('--lockstep-period and --lockstep-timeout must be > 0')
+    if not args.lockstep_period > 0.0 or not args.lockstep_timeout > 0.0 or \
+            args.lockstep_settle < 0.0:
+        p.error('--lockstep-period, --lockstep-timeout must be > 0, --lockstep-settle >= 0')
     try:
         args.remap = parse_remaps(args.remap)
     except ValueError as err:
@@ -135,9 +138,13 @@ class Player(Node):
                          history=HistoryPolicy.KEEP_LAST)
         self.create_subscription(message_class(type_name), topic, on_answer, qos, raw=True)
 
+    def _lockstep_tick(self, t_ns):
+        return bool(self.answered) and t_ns % self.lockstep_period_ns == 0 and \
+            any(stamp < t_ns for stamp in self.answered.values())
+
     def _wait_answers(self, executor, t_ns):
         """Lockstep: until every --lockstep topic answered tick t_ns (or the timeout)."""
-        if not self.answered or t_ns % self.lockstep_period_ns:
+        if not self._lockstep_tick(t_ns):
             return
         deadline = time.monotonic() + self.args.lockstep_timeout
         while rclpy.ok():
@@ -192,6 +199,9 @@ class Player(Node):
             for t_ns, topic, data in schedule(bag.messages(list(self.pubs)), start, stop,
                                               self.clock_period_ns):
                 self._wait_until(executor, t_ns)
+                if (topic is None or topic == '/clock') and self._lockstep_tick(t_ns):
+                    # let the samples sent before this tick reach the node under test first
+                    self._idle(executor, time.monotonic() + self.args.lockstep_settle)
                 if topic is None:
                     clock_msg.clock.sec, clock_msg.clock.nanosec = divmod(t_ns, 1_000_000_000)
                     self.clock_pub.publish(clock_msg)
