@@ -28,6 +28,7 @@ Parameters (validated at start; a bad one ends the node with one line naming it)
 """
 import bisect
 import math
+import os
 import time
 
 import numpy as np
@@ -439,4 +440,9 @@ class Plant(Node):
 
 
 def main(args=None):
+    # FastDDS: write each sample inside publish(), in program order. With the rmw's default
+    # asynchronous writers a step's sample may reach a controller after the /clock published
+    # behind it; the controller then takes its tick without that sample (rare, load-dependent,
+    # and the run is no longer reproducible).
+    os.environ.setdefault('RMW_FASTRTPS_PUBLICATION_MODE', 'SYNCHRONOUS')
     run_node(Plant, args=args, spin=lambda node: node.spin())
