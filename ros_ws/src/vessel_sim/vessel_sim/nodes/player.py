@@ -16,6 +16,7 @@ problem, naming the file) and what can be read is still played; the exit code is
 that node's answers, as a lockstep plant waits for its controllers (scripts/replay controller).
 """
 import argparse
+import os
 import sys
 import time
 
@@ -261,6 +262,8 @@ def main(argv=None):
     for problem in bag.problems:
         print(f'{PROG}: {problem}', file=sys.stderr)
     reported = len(bag.problems)
+    # as the plant does: each write leaves before the next, so samples precede their /clock
+    os.environ.setdefault('RMW_FASTRTPS_PUBLICATION_MODE', 'SYNCHRONOUS')
     rclpy.init(args=ros_argv)
     node, code = None, 0
     try:
