@@ -103,7 +103,10 @@ class StationKeeping(ControllerNode):
         t = t_ns * 1e-9
         nav = self._estimate(t)
         if self.nav.heading is None:
-            return   # no heading yet: nothing sensible to command
+            # no heading yet (no valid compass sample): command nothing, but answer the tick so
+            # a lockstep plant does not wait for a command that will not come
+            self._publish(t_ns, (0.0, 0.0, 0.0, 0.0))
+            return
         sp_msg = self.setpoints.current(t_ns)
         if sp_msg is not None:
             p, q = sp_msg.pose.position, sp_msg.pose.orientation
@@ -115,6 +118,10 @@ class StationKeeping(ControllerNode):
             sp = self.hold
         X, Y, Z, N = self.law.wrench(t, nav, sp, self.scale)
         self.scale = self.allocator.allocate(np.array([X, Y, Z, N])).scale
+        self._publish(t_ns, (X, Y, Z, N))
+
+    def _publish(self, t_ns, wrench_frd):
+        X, Y, Z, N = wrench_frd
         msg = WrenchStamped()
         msg.header.stamp = self.stamp(t_ns)
         msg.header.frame_id = 'base_link'

@@ -37,6 +37,9 @@ def station_keeping(series, scenario, settle_time=30.0):
     odom = series[f'{ns}/odom']
     east0, north0, up0, heading0 = setpoint_from_scenario(scenario)
     after = odom['t'] >= settle_time
+    if not after.any():   # a run shorter than the settling time: judge all of it
+        after = np.ones_like(odom['t'], dtype=bool)
+        settle_time = 0.0
     de = odom['pose.pose.position.x'][after] - east0
     dn = odom['pose.pose.position.y'][after] - north0
     du = odom['pose.pose.position.z'][after] - up0

@@ -17,8 +17,9 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy, HistoryPolicy, DurabilityPo
 
 from ..models.base import ParameterError
 
-# Commands and sensors: reliable, keep the last 10 (the rosbag2 default a player would offer).
-RELIABLE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+# Commands and sensors: reliable with a deep history, so that a lockstep plant that outruns a
+# loaded recorder or controller for a moment loses no sample (keep-last 10 did, under load).
+RELIABLE = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
                       history=HistoryPolicy.KEEP_LAST, durability=DurabilityPolicy.VOLATILE)
 CLOCK_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                        history=HistoryPolicy.KEEP_LAST)
