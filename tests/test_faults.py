@@ -7,8 +7,9 @@ import pytest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import PoseStamped, TwistWithCovarianceStamped
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import FluidPressure, Imu
-from vessel_msgs.msg import ActuatorState, ThrusterCommand
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import FluidPressure, Imu, Range
+from vessel_msgs.msg import ActuatorState, ThrusterCommand, VesselState
 
 from vessel_sim.bag.reader import Bag
 
@@ -40,14 +41,21 @@ def test_controller_killed_and_restarted_safe_action_then_lockstep_resumes(ros_g
     sp.publish(msg)
     ros_graph.start('vessel_control', 'station_keeping', ns='/rov')
     allocator = ros_graph.start('vessel_control', 'thrust_allocator', ns='/rov')
+    # the controllers up (setpoint and /clock matched) before the plant's first tick
+    assert ros_graph.spin_until(lambda: sp.get_subscription_count() > 0 and
+                                node.count_subscribers('/clock') >= 2 and
+                                node.count_publishers('/rov/cmd/thrusters') > 0, 60.0)
+    ros_graph.spin_until(lambda: False, 1.0)
     plant = ros_graph.start('vessel_sim', 'plant', ns='/rov', params={
         'vessel': 'rov', 'lockstep_topics': 'cmd/thrusters', 'lockstep_period': 0.1,
-        'lockstep_timeout': 1.0, 'command_timeout': 1.0, 'initial.down': 5.0,
+        'lockstep_timeout': 3.0, 'command_timeout': 1.0, 'initial.down': 5.0,
         'environment': f"'{ROV_ENV}'"})
 
     def now():
         return t_of(clock[-1][1].clock) if clock else 0.0
-    assert ros_graph.spin_until(lambda: now() >= 5.0, 60.0), ros_graph.output(plant)[-2000:]
+    assert ros_graph.spin_until(lambda: now() >= 5.0 and cmds, 60.0), \
+        ros_graph.output(plant)[-2000:]
+    assert not statuses(diags, 'lockstep timeout'), 'the loop was not closed before the kill'
     ros_graph.stop(allocator, signal.SIGKILL)
     assert ros_graph.spin_until(lambda: statuses(diags, 'stale cmd/thrusters'), 30.0), \
         ros_graph.output(plant)[-2000:]
@@ -86,7 +94,10 @@ def test_injected_sensor_faults_reach_the_sensors_and_diagnostics(ros_graph):
     dvl = ros_graph.collect(TwistWithCovarianceStamped, '/rov/dvl', 1000)
     pressure = ros_graph.collect(FluidPressure, '/rov/pressure', 1000)
     imu = ros_graph.collect(Imu, '/rov/imu/data', 2000)
-    ros_graph.probe()
+    for typ, topic in ((Clock, '/clock'), (Odometry, '/rov/odom'), (VesselState, '/rov/state'),
+                       (ActuatorState, '/rov/actuators'), (Range, '/rov/altitude'),
+                       (Range, '/rov/range')):   # every output: the plant waits for them all
+        ros_graph.collect(typ, topic, 10)
     plant = ros_graph.start('vessel_sim', 'plant', ns='/rov', params={
         'vessel': 'rov', 'mode': 'realtime', 'rate': 2.0, 'duration': 8.0,
         'initial.down': 5.0, 'initial.u': 0.5,
