@@ -6,8 +6,10 @@ Protocol (DESIGN.md section 5):
 - A controller computes on `/clock` ticks that fall on its own period (`rate` parameter, sim time):
   it first takes every message already delivered (so it sees all samples of step k), hands them
   to their handlers in (stamp, subscription order) order — never in arrival order, which varies
-  from run to run — then calls `step(t)`, which publishes commands stamped t. Chained controllers (station keeping ->
-  allocator) republish at once with the stamp of the command they react to.
+  from run to run — then calls `step(t)`, which publishes commands stamped t. DDS does not
+  order delivery across topics, so after the messages already there it keeps taking for a
+  short grace period (`settle`, 2 ms of wall time) before it computes. Chained controllers
+  (station keeping -> allocator) republish at once with the stamp of the command they react to.
 - A repeated `/clock` for a tick already served republishes the last commands unchanged: the
   plant sends such a nudge when it waited too long, so a message lost at start-up cannot stall a
   lockstep run, and the run stays deterministic.
@@ -19,6 +21,8 @@ deterministic whatever the delivery order. See `SetpointSchedule`.
 
 Subclasses implement `step(t_ns)` and use `self.stamp(t_ns)` for headers.
 """
+import time
+
 import rclpy
 from builtin_interfaces.msg import Time
 from rclpy.executors import SingleThreadedExecutor
@@ -74,6 +78,7 @@ class ControllerNode(Node):
         self.rate = declare_checked(self, 'rate', float(default_rate), low=0.0, high=1000.0,
                                     low_open=True)
         self.period_ns = int(round(1e9 / self.rate))
+        self.settle = declare_checked(self, 'settle', 0.002, low=0.0, high=1.0)
         self.diag = Diagnostics(self, hardware_id=name)
         self._callbacks_run = 0
         self._handlers, self._inbox, self._arrivals = [], [], 0
@@ -124,11 +129,14 @@ class ControllerNode(Node):
             executor.spin_once(timeout_sec=0.5)
             if self._pending_tick is None:
                 continue
-            # Drain every callback that is already ready, so step k sees all of its samples.
+            # Take every message already delivered, then keep taking for `settle` of wall time:
+            # DDS does not order delivery across topics, so a sample of step k can land just
+            # after that step's /clock (seen under load); the grace period catches it.
+            deadline = time.monotonic() + self.settle
             while True:
                 before = self._callbacks_run
-                executor.spin_once(timeout_sec=0.0)
-                if self._callbacks_run == before:
+                executor.spin_once(timeout_sec=max(0.0, deadline - time.monotonic()))
+                if self._callbacks_run == before and time.monotonic() >= deadline:
                     break
             t_ns, self._pending_tick = self._pending_tick, None
             self._deliver()
