@@ -36,6 +36,7 @@ import rclpy
 import yaml
 from diagnostic_msgs.msg import DiagnosticStatus
 from nav_msgs.msg import Odometry
+from rclpy.duration import Duration
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy, HistoryPolicy
@@ -382,6 +383,11 @@ class Plant(Node):
             self.sim.step()
         self.diag.publish(ros_convert.time_msg(self.sim.t_ns))
         wall = time.monotonic() - wall0
+        # Before exiting, let reliable readers (the recorder) acknowledge the last samples:
+        # a process that ends at once can take its final messages with it.
+        for pub in [self.clock_pub, self.odom_pub, self.state_pub, self.act_pub, self.diag.pub] \
+                + [p for p, _ in self.sensor_pubs.values()]:
+            pub.wait_for_all_acked(Duration(seconds=2.0))
         if wall > 0:
             self.get_logger().info(f'done: {self.sim.t:.2f} s simulated in {wall:.2f} s wall '
                                    f'(real-time factor {self.sim.t / wall:.1f})')
