@@ -75,8 +75,9 @@ def _set_path(tree, key, value):
 
 
 def validate(s):
-    if 'vessel' not in s:
-        raise ParameterError('vessel', None, 'rov, submarine, ship or hydrofoil')
+    from .models import MODELS
+    if s.get('vessel') not in MODELS:
+        raise ParameterError('vessel', s.get('vessel'), 'one of ' + ', '.join(sorted(MODELS)))
     for key in ('duration', 'control_rate', 'rate', 'state_rate'):
         v = s.get(key)
         if not isinstance(v, (int, float)) or not v > 0:
@@ -102,7 +103,11 @@ def ros_value(v):
     """A parameter value as `-p name:=value` text (YAML, which ROS parses)."""
     if isinstance(v, bool):
         return 'true' if v else 'false'
-    if isinstance(v, (list, dict)):
+    if isinstance(v, dict) or (isinstance(v, list) and any(isinstance(x, (dict, list))
+                                                           for x in v)):
+        text = json.dumps(v)   # nested: as quoted YAML text, which the plant parses
+        return "'" + text.replace("'", "''") + "'"
+    if isinstance(v, list):
         return json.dumps(v)
     if isinstance(v, str):   # quoted, so rcl keeps YAML/JSON text as a string
         return "'" + v.replace("'", "''") + "'"

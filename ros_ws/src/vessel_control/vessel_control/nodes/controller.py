@@ -11,8 +11,8 @@ Protocol (DESIGN.md section 5):
   short grace period (`settle`, 2 ms of wall time) before it computes. Chained controllers
   (station keeping -> allocator) republish at once with the stamp of the command they react to.
 - A repeated `/clock` for a tick already served republishes the last commands unchanged: the
-  plant sends such a nudge when it waited too long, so a message lost at start-up cannot stall a
-  lockstep run, and the run stays deterministic.
+  plant sends such a nudge only before its first completed lockstep round (endpoints still
+  matching) or after a timeout, so a message lost at start-up cannot stall a lockstep run.
 
 Setpoints (`setpoint/...`) take effect at their header stamp (sim time), not on arrival: a
 scenario publishes its whole timeline at start-up on a transient-local topic, and a user who
@@ -132,12 +132,17 @@ class ControllerNode(Node):
             # Take every message already delivered, then keep taking for `settle` of wall time:
             # DDS does not order delivery across topics, so a sample of step k can land just
             # after that step's /clock (seen under load); the grace period catches it.
+            # A spin may run a callback that is not ours (use_sim_time's own /clock
+            # subscription), so stop only after a few idle spins past the deadline.
             deadline = time.monotonic() + self.settle
-            while True:
+            idle = 0
+            while idle < 3:
                 before = self._callbacks_run
                 executor.spin_once(timeout_sec=max(0.0, deadline - time.monotonic()))
-                if self._callbacks_run == before and time.monotonic() >= deadline:
-                    break
+                if self._callbacks_run != before or time.monotonic() < deadline:
+                    idle = 0
+                else:
+                    idle += 1
             t_ns, self._pending_tick = self._pending_tick, None
             self._deliver()
             if t_ns == self._last_tick:
