@@ -427,13 +427,17 @@ class Plant(Node):
         while rclpy.ok() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
             waiting = [tp for tp in self.lockstep_topics if self.count_publishers(tp) == 0]
+            pubs = [self.clock_pub, self.odom_pub, self.state_pub, self.act_pub,
+                    self.diag.pub] + [p for p, _ in self.sensor_pubs.values()]
             if self.wait_for_node:
-                pubs = [self.clock_pub, self.odom_pub, self.state_pub, self.act_pub,
-                        self.diag.pub] + \
-                    [p for p, _ in self.sensor_pubs.values()]
                 waiting += [p.topic_name for p in pubs if not any(
                     i.node_name == self.wait_for_node
                     for i in self.get_subscriptions_info_by_topic(p.topic_name))]
+            if self.lockstep_topics or self.wait_for_node:
+                # every subscriber the graph knows must be matched before the first sample,
+                # or a controller may miss the samples of t = 0 (and a lockstep run diverge)
+                waiting += [p.topic_name for p in pubs
+                            if p.get_subscription_count() < self.count_subscribers(p.topic_name)]
             if not waiting:
                 break
         else:
