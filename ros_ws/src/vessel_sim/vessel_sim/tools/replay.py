@@ -30,9 +30,9 @@ from ..bag.redrive import CommandFeed, initial_from_state
 from ..bag.series import Decoder
 from ..bag.stamps import cdr_stamp_ns
 from ..models.base import ParameterError
-from ..scenario import load_scenario, namespace, node_parameters, plant_parameters
+from ..scenario import load_scenario, namespace, node_parameters
 from .compare import compare_bags, exceeded, print_report
-from .run import Graph, controller_topics, ros_args, wait_for_recorder
+from .run import Graph, controller_topics, ros_args, run_plant, wait_for_recorder
 
 STATE_FIELDS_12 = ('north', 'east', 'down', 'roll', 'pitch', 'heading', 'u', 'v', 'w', 'p', 'q',
                    'r')
@@ -144,14 +144,7 @@ def replay_plant(a):
         missing = wait_for_recorder(node, list(commands))
         if missing:
             print(f'replay: recorder not subscribed to {missing}', file=sys.stderr)
-        params = plant_parameters(sc)
-        params['wait_for_node'] = 'recorder'
-        plant = graph.start('plant', 'vessel_sim', 'plant', ros_args(ns, params))
-        while plant.poll() is None:
-            rclpy.spin_once(node, timeout_sec=0.05)
-            if graph.failed():
-                break
-        failed = graph.failed()
+        failed = run_plant(graph, node, sc, ns, poll=0.05)
     finally:
         graph.stop()
         node.destroy_node()

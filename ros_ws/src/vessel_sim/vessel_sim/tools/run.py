@@ -118,6 +118,20 @@ def wait_for_recorder(node, topics, timeout=20.0):
     return missing
 
 
+def run_plant(graph, node, scenario, ns, poll=0.1):
+    """Start the plant (it waits for the recorder), spin `node` until the plant ends or another
+    process fails; returns the failed processes."""
+    import rclpy
+    params = plant_parameters(scenario)
+    params['wait_for_node'] = 'recorder'
+    plant = graph.start('plant', 'vessel_sim', 'plant', ros_args(ns, params))
+    while plant.poll() is None:
+        rclpy.spin_once(node, timeout_sec=poll)
+        if graph.failed():
+            break
+    return graph.failed()
+
+
 def run(scenario, out_dir):
     import rclpy
     ns = namespace(scenario)
@@ -141,15 +155,8 @@ def run(scenario, out_dir):
         missing = wait_for_recorder(node, list(pubs) + controller_topics(node, ns, names))
         if missing:
             print(f'warning: recorder not subscribed to {missing}', file=sys.stderr)
-        params = plant_parameters(scenario)
-        params['wait_for_node'] = 'recorder'
-        plant = graph.start('plant', 'vessel_sim', 'plant', ros_args(ns, params))
-        while plant.poll() is None:
-            rclpy.spin_once(node, timeout_sec=0.1)
-            if graph.failed():
-                break
+        failed = run_plant(graph, node, scenario, ns)
         wall = time.monotonic() - wall0
-        failed = graph.failed()
     finally:
         graph.stop()
         node.destroy_node()
