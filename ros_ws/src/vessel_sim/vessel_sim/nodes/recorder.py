@@ -67,7 +67,9 @@ class Recorder(Node):
         compression = declare_checked(self, 'compression', 'zstd',
                                       choices=['zstd', 'lz4', 'none'])
         chunk_size = declare_checked(self, 'chunk_size', 1 << 20, low=1024)
-        chunk_period = declare_checked(self, 'chunk_period', 1.0, low=0.0, high=1.0,
+        # Half a second per chunk: a kill -9 then loses under 1 s of sim time even when a
+        # sample arrives after a later one of another topic (DDS does not order across topics).
+        chunk_period = declare_checked(self, 'chunk_period', 0.5, low=0.0, high=1.0,
                                        low_open=True)
         max_size = declare_checked(self, 'max_bag_size', 0, low=0)
         max_duration = declare_checked(self, 'max_bag_duration', 0.0, low=0.0)
