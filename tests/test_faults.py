@@ -76,15 +76,21 @@ def test_controller_killed_and_restarted_safe_action_then_lockstep_resumes(ros_g
     assert ros_graph.spin_until(lambda: len(cmds) > n_cmds, 30.0)
     resumed = t_of(cmds[n_cmds][1].header.stamp)
 
-    def cleared():
-        return any(s.level == DiagnosticStatus.OK and t >= resumed
-                   for t, s in statuses(diags, 'stale cmd/thrusters'))
-    assert ros_graph.spin_until(lambda: cleared() and now() > resumed + 5.0, 30.0)
+    # The plant is lockstepped again from the first command it hears, which can come later than
+    # the first one this probe saw (its reader may match the new allocator later, while the
+    # plant free-runs): count from the plant's own report that the commands resumed.
+    def cleared_at():
+        return next((t for t, s in statuses(diags, 'stale cmd/thrusters')
+                     if s.level == DiagnosticStatus.OK and t >= resumed), None)
+    assert ros_graph.spin_until(lambda: cleared_at() is not None and
+                                now() > cleared_at() + 5.0, 30.0)
+    back = cleared_at()
     # lockstep again: a command for every 0.1 s tick (a free-running plant outpaces the loop)
     stamps = sorted({round(t_of(m.header.stamp), 3) for _, m in cmds[n_cmds:]})
-    window = [t for t in stamps if resumed + 1.0 <= t <= resumed + 4.0]
-    assert len(window) == 31, window
-    late = [m for _, m in acts if t_of(m.header.stamp) > resumed + 1.0]
+    window = [t for t in stamps if back + 1.0 <= t <= back + 4.0]
+    timeouts = [(t, s.message) for t, s in statuses(diags, 'lockstep timeout') if t >= back]
+    assert len(window) == 31, (resumed, back, window, timeouts)
+    late = [m for _, m in acts if t_of(m.header.stamp) > back + 1.0]
     assert any(abs(f) > 1.0 for m in late for f in m.thruster_thrust)   # thrusting again
     assert plant.poll() is None
 
