@@ -141,7 +141,7 @@ def test_fuzzed_commands_never_crash_the_plant_and_are_counted(ros_graph):
                 counts[ns.strip('/'), name] = int(s.values[0].value)
     assert all(expected.values()) and counts == expected, (sent, expected)
     for p in plants.values():
-        assert ros_graph.stop(p) == 0
+        assert ros_graph.stop(p) == 0, ros_graph.output(p)[-1500:]
 
 
 @pytest.mark.parametrize('text, needle', [

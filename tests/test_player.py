@@ -1,32 +1,21 @@
 """The player as a process: /clock and stamps as in the bag, rate factor, generated clock,
 filter/remap, pause/resume, bags written by rosbags, damaged bags."""
-import os
 
 import numpy as np
 import pytest
 from rosbags.rosbag2 import StoragePlugin, Writer as RosbagsWriter
 from rosbags.typesys import Stores, get_typestore
 
-from graph import RosGraph
 from test_bag_format import write_run
 
 JAZZY = get_typestore(Stores.ROS2_JAZZY)
-pytestmark = pytest.mark.skipif('AMENT_PREFIX_PATH' not in os.environ,
-                                reason='needs the sourced workspace (scripts/test does it)')
-
-
-@pytest.fixture
-def graph(tmp_path):
-    g = RosGraph(tmp_path)
-    yield g
-    g.close()
 
 
 def t_of(stamp):
     return stamp.sec * 10**9 + stamp.nanosec
 
 
-def play(graph, bag, *args, topics=('/clock', '/rov/imu/data'), timeout=30.0,
+def play(ros_graph, bag, *args, topics=('/clock', '/rov/imu/data'), timeout=30.0,
          best_effort=('/rov/imu/data', '/x/imu')):
     from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import Imu
@@ -36,18 +25,19 @@ def play(graph, bag, *args, topics=('/clock', '/rov/imu/data'), timeout=30.0,
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     # write_run's IMU was recorded as offered best effort (test_bag_format.QOS): so is it played
     be_qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT)
-    boxes = {t: graph.collect(types[t], t, be_qos if t in best_effort else 100) for t in topics}
-    proc = graph.start('vessel_sim', 'player', str(bag), '--wait-for', *topics, '--delay', '0.5',
-                       *args)
-    graph.spin_until(lambda: proc.poll() is not None, timeout)
-    graph.spin_until(lambda: False, 0.5)        # the last messages in flight
+    boxes = {t: ros_graph.collect(types[t], t, be_qos if t in best_effort else 100)
+             for t in topics}
+    proc = ros_graph.start('vessel_sim', 'player', str(bag), '--wait-for', *topics,
+                           '--delay', '0.5', *args)
+    ros_graph.spin_until(lambda: proc.poll() is not None, timeout)
+    ros_graph.spin_until(lambda: False, 0.5)        # the last messages in flight
     return proc, boxes
 
 
-def test_clock_and_stamps_match_the_bag(graph, tmp_path):
+def test_clock_and_stamps_match_the_bag(ros_graph, tmp_path):
     write_run(str(tmp_path / 'bag'), seconds=2.0)
-    proc, boxes = play(graph, tmp_path / 'bag')
-    assert proc.returncode == 0, graph.output(proc)
+    proc, boxes = play(ros_graph, tmp_path / 'bag')
+    assert proc.returncode == 0, ros_graph.output(proc)
     expected = np.arange(200) * 10_000_000
     np.testing.assert_array_equal([t_of(m.clock) for _, m in boxes['/clock']], expected)
     imu = [m for _, m in boxes['/rov/imu/data']]
@@ -56,9 +46,9 @@ def test_clock_and_stamps_match_the_bag(graph, tmp_path):
 
 
 @pytest.mark.parametrize('rate', [1.0, 2.0])
-def test_rate_factor_scales_bag_time_against_wall_time(graph, tmp_path, rate):
+def test_rate_factor_scales_bag_time_against_wall_time(ros_graph, tmp_path, rate):
     write_run(str(tmp_path / 'bag'), seconds=3.0)
-    proc, boxes = play(graph, tmp_path / 'bag', '--rate', str(rate))
+    proc, boxes = play(ros_graph, tmp_path / 'bag', '--rate', str(rate))
     clocks = boxes['/clock']
     assert len(clocks) == 300
     (w0, c0), (w1, c1) = clocks[0], clocks[-1]
@@ -67,45 +57,45 @@ def test_rate_factor_scales_bag_time_against_wall_time(graph, tmp_path, rate):
     assert 0.75 * rate < ratio < 1.25 * rate      # loose: a shared machine
 
 
-def test_generated_clock_filter_and_remap(graph, tmp_path):
+def test_generated_clock_filter_and_remap(ros_graph, tmp_path):
     write_run(str(tmp_path / 'bag'), seconds=1.0)
-    proc, boxes = play(graph, tmp_path / 'bag', '--topics', '/rov/imu/data',
+    proc, boxes = play(ros_graph, tmp_path / 'bag', '--topics', '/rov/imu/data',
                        '--remap', '/rov/imu/data:=/x/imu', '--clock-rate', '20',
                        topics=('/clock', '/x/imu'))
-    assert proc.returncode == 0, graph.output(proc)
+    assert proc.returncode == 0, ros_graph.output(proc)
     assert len(boxes['/x/imu']) == 100
     # /clock not played from the bag: generated at 20 Hz on multiples of 50 ms
     np.testing.assert_array_equal([t_of(m.clock) for _, m in boxes['/clock']],
                                   np.arange(0, 1_000_000_000, 50_000_000))
 
 
-def test_start_offset_and_duration(graph, tmp_path):
+def test_start_offset_and_duration(ros_graph, tmp_path):
     write_run(str(tmp_path / 'bag'), seconds=3.0)
-    proc, boxes = play(graph, tmp_path / 'bag', '--start-offset', '1.0', '--duration', '0.5')
+    proc, boxes = play(ros_graph, tmp_path / 'bag', '--start-offset', '1.0', '--duration', '0.5')
     stamps = [t_of(m.clock) for _, m in boxes['/clock']]
     assert stamps[0] == 1_000_000_000 and stamps[-1] == 1_500_000_000
     assert len(stamps) == 51
 
 
-def test_start_paused_then_resume_service(graph, tmp_path):
+def test_start_paused_then_resume_service(ros_graph, tmp_path):
     from std_srvs.srv import Trigger
     write_run(str(tmp_path / 'bag'), seconds=0.5)
     from rosgraph_msgs.msg import Clock
-    box = graph.collect(Clock, '/clock', 100)
-    proc = graph.start('vessel_sim', 'player', str(tmp_path / 'bag'), '--start-paused',
-                       '--wait-for', '/clock')
-    client = graph.probe().create_client(Trigger, '/player/resume')
-    assert graph.spin_until(lambda: client.service_is_ready(), 20)
-    graph.spin_until(lambda: False, 1.0)
+    box = ros_graph.collect(Clock, '/clock', 100)
+    proc = ros_graph.start('vessel_sim', 'player', str(tmp_path / 'bag'), '--start-paused',
+                           '--wait-for', '/clock')
+    client = ros_graph.probe().create_client(Trigger, '/player/resume')
+    assert ros_graph.spin_until(lambda: client.service_is_ready(), 20)
+    ros_graph.spin_until(lambda: False, 1.0)
     assert box == []                        # paused: nothing played
     future = client.call_async(Trigger.Request())
-    assert graph.spin_until(lambda: future.done(), 10) and future.result().success
-    graph.spin_until(lambda: proc.poll() is not None, 20)
-    graph.spin_until(lambda: False, 0.3)
+    assert ros_graph.spin_until(lambda: future.done(), 10) and future.result().success
+    ros_graph.spin_until(lambda: proc.poll() is not None, 20)
+    ros_graph.spin_until(lambda: False, 0.3)
     assert len(box) == 50
 
 
-def test_plays_a_bag_written_by_rosbags(graph, tmp_path):
+def test_plays_a_bag_written_by_rosbags(ros_graph, tmp_path):
     path = tmp_path / 'rosbags_bag'
     Imu = JAZZY.types['sensor_msgs/msg/Imu']
     with RosbagsWriter(path, version=9, storage_plugin=StoragePlugin.MCAP) as writer:
@@ -122,51 +112,51 @@ def test_plays_a_bag_written_by_rosbags(graph, tmp_path):
                 linear_acceleration_covariance=np.zeros(9))
             writer.write(conn, 5 * 10**9 + k * 10**7, JAZZY.serialize_cdr(msg, conn.msgtype))
     # no offered QoS in this bag: the player offers reliable, keep last 10
-    proc, boxes = play(graph, path, topics=('/rov/imu/data',), best_effort=())
-    assert proc.returncode == 0, graph.output(proc)
+    proc, boxes = play(ros_graph, path, topics=('/rov/imu/data',), best_effort=())
+    assert proc.returncode == 0, ros_graph.output(proc)
     assert [m.angular_velocity.x for _, m in boxes['/rov/imu/data']] == [float(k) for k in
                                                                           range(50)]
 
 
-def test_truncated_bag_names_the_file_and_plays_what_is_readable(graph, tmp_path):
+def test_truncated_bag_names_the_file_and_plays_what_is_readable(ros_graph, tmp_path):
     write_run(str(tmp_path / 'bag'), seconds=3.0)
     data = (tmp_path / 'bag' / 'bag_0.mcap').read_bytes()
     cut = tmp_path / 'cut.mcap'
     cut.write_bytes(data[:len(data) // 2])
-    proc, boxes = play(graph, cut)
+    proc, boxes = play(ros_graph, cut)
     assert proc.returncode == 1
-    text = graph.output(proc)
+    text = ros_graph.output(proc)
     assert 'cut.mcap' in text and 'not a complete MCAP file' in text and 'Traceback' not in text
     stamps = [t_of(m.clock) for _, m in boxes['/clock']]
     assert 50 < len(stamps) < 300
     assert stamps == [k * 10_000_000 for k in range(len(stamps))]
 
 
-def test_unreadable_bag_is_one_line(graph, tmp_path):
+def test_unreadable_bag_is_one_line(ros_graph, tmp_path):
     bad = tmp_path / 'junk.mcap'
     bad.write_bytes(b'not a bag at all')
-    proc = graph.start('vessel_sim', 'player', str(bad))
+    proc = ros_graph.start('vessel_sim', 'player', str(bad))
     assert proc.wait(30) == 1
-    text = graph.output(proc)
+    text = ros_graph.output(proc)
     assert 'junk.mcap' in text and 'bad magic' in text and 'Traceback' not in text
 
 
-def test_lockstep_topic_unknown_to_the_bag_is_one_line(graph, tmp_path):
+def test_lockstep_topic_unknown_to_the_bag_is_one_line(ros_graph, tmp_path):
     write_run(str(tmp_path / 'bag'), seconds=0.2)
-    proc = graph.start('vessel_sim', 'player', str(tmp_path / 'bag'), '--lockstep', '/nope')
+    proc = ros_graph.start('vessel_sim', 'player', str(tmp_path / 'bag'), '--lockstep', '/nope')
     assert proc.wait(30) == 2
-    text = graph.output(proc)
+    text = ros_graph.output(proc)
     assert '--lockstep /nope' in text and 'Traceback' not in text
 
 
-def test_loop_starts_again_from_the_beginning(graph, tmp_path):
+def test_loop_starts_again_from_the_beginning(ros_graph, tmp_path):
     from rosgraph_msgs.msg import Clock
     write_run(str(tmp_path / 'bag'), seconds=0.3)
-    box = graph.collect(Clock, '/clock', 100)
-    proc = graph.start('vessel_sim', 'player', str(tmp_path / 'bag'), '--loop',
-                       '--wait-for', '/clock', '--delay', '0.5')
-    assert graph.spin_until(lambda: sum(1 for _, m in box if t_of(m.clock) == 0) >= 3, 20)
-    graph.stop(proc)
+    box = ros_graph.collect(Clock, '/clock', 100)
+    proc = ros_graph.start('vessel_sim', 'player', str(tmp_path / 'bag'), '--loop',
+                           '--wait-for', '/clock', '--delay', '0.5')
+    assert ros_graph.spin_until(lambda: sum(1 for _, m in box if t_of(m.clock) == 0) >= 3, 20)
+    ros_graph.stop(proc)
     stamps = [t_of(m.clock) for _, m in box]
     first_lap = stamps[:stamps.index(0, 1)]
     assert first_lap == [k * 10_000_000 for k in range(30)]

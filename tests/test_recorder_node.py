@@ -12,7 +12,6 @@ import pytest
 from rosbags.rosbag2 import Reader
 from rosbags.typesys import Stores, get_typestore
 
-from graph import RosGraph
 from vessel_sim.bag.reader import Bag
 from vessel_sim.bag.series import read_series
 
@@ -20,48 +19,39 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 JAZZY = get_typestore(Stores.ROS2_JAZZY)
 TYPES = ["/clock=rosgraph_msgs/msg/Clock", "/rov/pressure=sensor_msgs/msg/FluidPressure",
          "/rov/depth_raw=std_msgs/msg/Float64"]
-pytestmark = pytest.mark.skipif('AMENT_PREFIX_PATH' not in os.environ,
-                                reason='needs the sourced workspace (scripts/test does it)')
 
 
-@pytest.fixture
-def graph(tmp_path):
-    g = RosGraph(tmp_path)
-    yield g
-    g.close()
-
-
-def start_publisher(graph, *args):
-    log = open(graph.tmp / f'publisher-{len(graph.procs)}.log', 'w+')
+def start_publisher(ros_graph, *args):
+    log = open(ros_graph.tmp / f'publisher-{len(ros_graph.procs)}.log', 'w+')
     proc = subprocess.Popen([sys.executable, os.path.join(HERE, 'sim_publisher.py'), *args],
-                            env=graph.env, stdout=log, stderr=subprocess.STDOUT,
+                            env=ros_graph.env, stdout=log, stderr=subprocess.STDOUT,
                             stdin=subprocess.DEVNULL)
-    graph.procs.append((proc, log))
+    ros_graph.procs.append((proc, log))
     return proc
 
 
-def wait_output(graph, proc, text, timeout):
+def wait_output(ros_graph, proc, text, timeout):
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
-        if text in graph.output(proc):
+        if text in ros_graph.output(proc):
             return True
         time.sleep(0.1)
     return False
 
 
-def start_recorder(graph, out, **params):
-    return graph.start('vessel_sim', 'recorder',
-                       params={'output': str(out), 'types': str(TYPES), **params})
+def start_recorder(ros_graph, out, **params):
+    return ros_graph.start('vessel_sim', 'recorder',
+                           params={'output': str(out), 'types': str(TYPES), **params})
 
 
 @pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
-def test_stop_signal_finalises_a_complete_bag(graph, tmp_path, sig):
+def test_stop_signal_finalises_a_complete_bag(ros_graph, tmp_path, sig):
     out = tmp_path / 'bag'
-    rec = start_recorder(graph, out)
-    pub = start_publisher(graph, '--steps', '300')
-    assert pub.wait(60) == 0, graph.output(pub)
-    assert graph.stop(rec, sig) == 0, graph.output(rec)
-    assert 'Traceback' not in graph.output(rec)
+    rec = start_recorder(ros_graph, out)
+    pub = start_publisher(ros_graph, '--steps', '300')
+    assert pub.wait(60) == 0, ros_graph.output(pub)
+    assert ros_graph.stop(rec, sig) == 0, ros_graph.output(rec)
+    assert 'Traceback' not in ros_graph.output(rec)
     with Reader(out) as reader:          # needs metadata.yaml and a complete MCAP summary
         counts = {c.topic: c.msgcount for c in reader.connections}
         assert counts == {'/clock': 300, '/rov/pressure': 300, '/rov/depth_raw': 300}
@@ -80,11 +70,11 @@ def test_stop_signal_finalises_a_complete_bag(graph, tmp_path, sig):
     np.testing.assert_allclose(series['/rov/pressure']['t'], np.arange(300) * 0.01, atol=1e-12)
 
 
-def test_sigkill_loses_at_most_the_last_second(graph, tmp_path):
+def test_sigkill_loses_at_most_the_last_second(ros_graph, tmp_path):
     out = tmp_path / 'bag'
-    rec = start_recorder(graph, out)
-    pub = start_publisher(graph, '--steps', '400', '--hold')
-    assert wait_output(graph, pub, 'done 400', 60), graph.output(pub)
+    rec = start_recorder(ros_graph, out)
+    pub = start_publisher(ros_graph, '--steps', '400', '--hold')
+    assert wait_output(ros_graph, pub, 'done 400', 60), ros_graph.output(pub)
     time.sleep(1.0)                      # everything sent has been received
     rec.send_signal(signal.SIGKILL)
     rec.wait(10)
@@ -100,65 +90,65 @@ def test_sigkill_loses_at_most_the_last_second(graph, tmp_path):
         assert t[-1] >= 3.99 - 1.0, (topic, t[-1])
 
 
-def test_topics_appearing_later_and_regex_selection(graph, tmp_path):
+def test_topics_appearing_later_and_regex_selection(ros_graph, tmp_path):
     out = tmp_path / 'bag'
-    rec = graph.start('vessel_sim', 'recorder',
-                      params={'output': str(out), 'regex': '^/rov/pressure$',
-                              'discovery_period': 0.2})
+    rec = ros_graph.start('vessel_sim', 'recorder',
+                          params={'output': str(out), 'regex': '^/rov/pressure$',
+                                  'discovery_period': 0.2})
     time.sleep(2.0)
-    pub = start_publisher(graph, '--steps', '600', '--no-wait', '--period', '0.005')
+    pub = start_publisher(ros_graph, '--steps', '600', '--no-wait', '--period', '0.005')
     assert pub.wait(60) == 0
-    assert graph.stop(rec) == 0, graph.output(rec)
+    assert ros_graph.stop(rec) == 0, ros_graph.output(rec)
     with Reader(out) as reader:
         topics = {c.topic: c.msgcount for c in reader.connections}
     assert set(topics) == {'/rov/pressure'}
     assert 100 < topics['/rov/pressure'] <= 600    # found by polling, after discovery
 
 
-def test_unwritable_output_is_one_line_and_nonzero(graph, tmp_path):
+def test_unwritable_output_is_one_line_and_nonzero(ros_graph, tmp_path):
     blocker = tmp_path / 'a_file'
     blocker.write_text('x')
-    rec = graph.start('vessel_sim', 'recorder', params={'output': str(blocker / 'bag')})
+    rec = ros_graph.start('vessel_sim', 'recorder', params={'output': str(blocker / 'bag')})
     assert rec.wait(30) == 1
-    text = graph.output(rec)
+    text = ros_graph.output(rec)
     assert 'Traceback' not in text
     lines = [line for line in text.splitlines() if 'recorder:' in line]
     assert len(lines) == 1 and 'a_file/bag' in lines[0], text
 
 
-def test_full_disk_is_one_line_and_nonzero(graph, tmp_path):
+def test_full_disk_is_one_line_and_nonzero(ros_graph, tmp_path):
     out = tmp_path / 'full'
-    rec = start_recorder(graph, out, max_bag_duration=1.0)
+    rec = start_recorder(ros_graph, out, max_bag_duration=1.0)
     deadline = time.monotonic() + 20
     while not (out / 'full_0.mcap').exists() and time.monotonic() < deadline:
         time.sleep(0.05)
     os.symlink('/dev/full', out / 'full_1.mcap')     # the second file of the split: no space
-    start_publisher(graph, '--steps', '300')
+    start_publisher(ros_graph, '--steps', '300')
     assert rec.wait(60) == 1
-    text = graph.output(rec)
+    text = ros_graph.output(rec)
     assert 'Traceback' not in text
     errors = [line for line in text.splitlines() if line.startswith('recorder:')]
     assert len(errors) == 1 and 'No space left on device' in errors[0], text
 
 
-def test_invalid_parameter_exits_2_naming_it(graph, tmp_path):
-    rec = graph.start('vessel_sim', 'recorder',
-                      params={'output': str(tmp_path / 'b'), 'chunk_period': 2.0})
+def test_invalid_parameter_exits_2_naming_it(ros_graph, tmp_path):
+    rec = ros_graph.start('vessel_sim', 'recorder',
+                          params={'output': str(tmp_path / 'b'), 'chunk_period': 2.0})
     assert rec.wait(30) == 2
-    assert 'chunk_period' in graph.output(rec)
+    assert 'chunk_period' in ros_graph.output(rec)
 
 
-def test_two_recordings_of_the_same_stream_hold_identical_payloads(graph, tmp_path):
+def test_two_recordings_of_the_same_stream_hold_identical_payloads(ros_graph, tmp_path):
     """No wall clock or host name enters what the recorder writes: same stream, same payloads
     per topic, and the same log times for stamped types. (A headerless message is logged at
     the latest /clock received, which depends on the interleaving across topics.)"""
     contents = []
     for run in ('a', 'b'):
         out = tmp_path / run
-        rec = start_recorder(graph, out)
-        pub = start_publisher(graph, '--steps', '200')
+        rec = start_recorder(ros_graph, out)
+        pub = start_publisher(ros_graph, '--steps', '200')
         assert pub.wait(60) == 0
-        assert graph.stop(rec) == 0
+        assert ros_graph.stop(rec) == 0
         with Reader(out) as reader:
             per_topic = {}
             for conn, t, raw in reader.messages():     # log-time order, stable per topic

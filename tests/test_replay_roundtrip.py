@@ -14,8 +14,6 @@ from vessel_sim.bag.reader import Bag
 from vessel_sim.bag.series import Decoder, read_series
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-pytestmark = pytest.mark.skipif('AMENT_PREFIX_PATH' not in os.environ,
-                                reason='needs the sourced workspace (scripts/test does it)')
 POSITION = ['/rov/state', '/rov/odom']
 POSITION_FIELDS = r'^(north|east|down|pose\.pose\.position\.[xyz])$'
 

@@ -163,6 +163,13 @@ def _level_bytes(level):
     return bytes([level]) if isinstance(level, int) else level
 
 
+def stopped_by_signal():
+    """True once rclpy's SIGINT/SIGTERM handler has shut the context down. It does so from its
+    own thread, so a publish or wait already under way fails ('context is invalid'): that is the
+    stop the user asked for, not an error, and the node still exits 0."""
+    return not rclpy.ok()
+
+
 def run_node(factory, args=None, spin=None):
     """Create a node with `factory()` and spin it. A ParameterError ends the process with one
     line on stderr naming the parameter and exit code 2; SIGINT/SIGTERM end it cleanly."""
@@ -180,6 +187,9 @@ def run_node(factory, args=None, spin=None):
         code = 2
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
+    except Exception:
+        if not stopped_by_signal():
+            raise
     finally:
         if node is not None:
             close = getattr(node, 'close', None)

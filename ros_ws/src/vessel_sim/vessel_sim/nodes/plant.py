@@ -51,7 +51,8 @@ from ..models import MODELS
 from ..models.base import ParameterError
 from ..simulation import Simulation
 from . import ros_convert
-from .common import CLOCK_QOS, RELIABLE, Diagnostics, declare_checked, fill_message, run_node
+from .common import CLOCK_QOS, RELIABLE, Diagnostics, declare_checked, fill_message, run_node, \
+    stopped_by_signal
 
 NUDGE_AFTER = 1.0    # [s] wall: repeat /clock when a lockstep wait lasts this long at start-up
 COMMAND_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
@@ -381,6 +382,8 @@ class Plant(Node):
                     executor.spin_once(timeout_sec=remaining)
             self._apply_due_commands()
             self.sim.step()
+        if stopped_by_signal():      # the context is gone: nothing more can be sent
+            return
         self.diag.publish(ros_convert.time_msg(self.sim.t_ns))
         wall = time.monotonic() - wall0
         # Before exiting, let reliable readers (the recorder) acknowledge the last samples:

@@ -31,7 +31,7 @@ from std_srvs.srv import SetBool, Trigger
 from ..bag.playback import PlaybackClock, parse_remaps, schedule, select_topics
 from ..bag.reader import Bag, BagReadError
 from ..bag.stamps import cdr_stamp_ns
-from .common import CLOCK_QOS
+from .common import CLOCK_QOS, stopped_by_signal
 from .recorder import message_class
 
 PROG = 'player'
@@ -279,6 +279,9 @@ def main(argv=None):
         code = 2
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:
+        if not stopped_by_signal():
+            raise
     finally:
         for problem in bag.problems[reported:]:    # found while playing
             print(f'{PROG}: {problem}', file=sys.stderr)

@@ -30,7 +30,7 @@ from ..bag.qos import from_rclpy
 from ..bag.stamps import cdr_stamp_ns
 from ..bag.writer import BagError, BagWriter
 from ..models.base import ParameterError
-from .common import declare_checked, use_sim_time_override
+from .common import declare_checked, stopped_by_signal, use_sim_time_override
 
 DEFAULT_EXCLUDE = r'^/(rosout|parameter_events)$'
 MIN_DEPTH = 1000      # subscription queue: no drops at IMU rates while the file is written
@@ -220,6 +220,9 @@ def main(args=None):
         code = 1
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:
+        if not stopped_by_signal():
+            raise
     finally:
         if node is not None:
             try:
