@@ -162,6 +162,10 @@ class Diagnostics:
 def _level_bytes(level):
     return bytes([level]) if isinstance(level, int) else level
 
+# [s] wall: a lockstep wait at start-up that lasts this long repeats its /clock (the plant's and
+# the player's): the node under test may have matched the /clock publisher after the tick left.
+NUDGE_AFTER = 1.0
+
 
 def stopped_by_signal():
     """True once rclpy's SIGINT/SIGTERM handler has shut the context down. It does so from its

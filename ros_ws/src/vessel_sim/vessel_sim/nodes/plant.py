@@ -51,10 +51,9 @@ from ..models import MODELS
 from ..models.base import ParameterError
 from ..simulation import Simulation
 from . import ros_convert
-from .common import CLOCK_QOS, RELIABLE, Diagnostics, declare_checked, fill_message, run_node, \
-    stopped_by_signal
+from .common import CLOCK_QOS, NUDGE_AFTER, RELIABLE, Diagnostics, declare_checked, \
+    fill_message, run_node, stopped_by_signal
 
-NUDGE_AFTER = 1.0    # [s] wall: repeat /clock when a lockstep wait lasts this long at start-up
 COMMAND_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                          history=HistoryPolicy.KEEP_LAST)
 

@@ -31,7 +31,7 @@ from std_srvs.srv import SetBool, Trigger
 from ..bag.playback import PlaybackClock, parse_remaps, schedule, select_topics
 from ..bag.reader import Bag, BagReadError
 from ..bag.stamps import cdr_stamp_ns
-from .common import CLOCK_QOS, stopped_by_signal
+from .common import CLOCK_QOS, NUDGE_AFTER, stopped_by_signal
 from .recorder import message_class
 
 PROG = 'player'
@@ -121,6 +121,7 @@ class Player(Node):
         self.paused_request = args.start_paused
         self.played = 0
         self.answered = {}           # lockstep topic -> newest stamp received
+        self.answered_once = False   # a lockstep round completed (no more start-up nudges)
         self.lockstep_period_ns = int(round(args.lockstep_period * 1e9))
         for topic in args.lockstep:
             self._answer_subscription(topic)
@@ -148,15 +149,28 @@ class Player(Node):
         if not self._lockstep_tick(t_ns):
             return
         deadline = time.monotonic() + self.args.lockstep_timeout
+        nudge = time.monotonic() + NUDGE_AFTER
         while rclpy.ok():
             late = [tp for tp, stamp in self.answered.items() if stamp < t_ns]
             if not late:
+                self.answered_once = True
                 return
-            if time.monotonic() >= deadline:
+            now = time.monotonic()
+            if now >= deadline:
                 self.get_logger().warning(f'lockstep: no {", ".join(late)} for t = '
                                           f'{t_ns * 1e-9:.3f} s; going on')
                 return
+            # As the plant does: until the node under test has answered once, its /clock
+            # subscription may not have matched ours yet and the tick be lost; send it again.
+            if not self.answered_once and now >= nudge:
+                self._publish_clock(t_ns)
+                nudge = now + NUDGE_AFTER
             executor.spin_once(timeout_sec=0.01)
+
+    def _publish_clock(self, t_ns):
+        msg = Clock()
+        msg.clock.sec, msg.clock.nanosec = divmod(t_ns, 1_000_000_000)
+        (self.clock_pub or self.pubs['/clock']).publish(msg)
 
     # -- pause / resume ------------------------------------------------------------------------
     def _apply_pause(self, pause):
@@ -195,7 +209,6 @@ class Player(Node):
             self._idle(executor, time.monotonic() + args.delay)
         self.timeline = PlaybackClock(args.rate, start, time.monotonic(),
                                       paused=self.paused_request)
-        clock_msg = Clock()
         while rclpy.ok():
             for t_ns, topic, data in schedule(bag.messages(list(self.pubs)), start, stop,
                                               self.clock_period_ns):
@@ -204,8 +217,7 @@ class Player(Node):
                     # let the samples sent before this tick reach the node under test first
                     self._idle(executor, time.monotonic() + self.args.lockstep_settle)
                 if topic is None:
-                    clock_msg.clock.sec, clock_msg.clock.nanosec = divmod(t_ns, 1_000_000_000)
-                    self.clock_pub.publish(clock_msg)
+                    self._publish_clock(t_ns)
                 else:
                     self.pubs[topic].publish(data)
                     self.played += 1
