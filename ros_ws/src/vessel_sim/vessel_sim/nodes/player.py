@@ -62,6 +62,8 @@ def parse_args(argv):
                    help='[s] wall time between the samples of a tick and the tick')
     p.add_argument('--wait-for', nargs='+', default=[], metavar='TOPIC',
                    help='wait (up to 30 s) until each of these output topics has a subscriber')
+    p.add_argument('--wait-count', type=int, default=1, metavar='N',
+                   help='with --wait-for: until each has N matched subscribers')
     args = p.parse_args(argv)
     if not args.rate > 0.0:
         p.error(f'--rate must be > 0 (got {args.rate})')
@@ -189,10 +191,17 @@ class Player(Node):
         return response
 
     # -- playback ------------------------------------------------------------------------------
-    def wait_for_subscribers(self, executor, topics, timeout=30.0):
+    def wait_for_subscribers(self, executor, topics, count=1, timeout=30.0):
+        """Until each topic has `count` subscribers, matched to our publisher where we have one
+        (discovery alone is not enough: a sample sent before the match is lost)."""
+        ours = {pub.topic_name: pub for pub in [*self.pubs.values(), self.clock_pub] if pub}
+
+        def matched(topic):
+            pub = ours.get(topic)
+            return pub.get_subscription_count() if pub else self.count_subscribers(topic)
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
-            if all(self.count_subscribers(t) > 0 for t in topics):
+            if all(matched(t) >= count for t in topics):
                 return True
             executor.spin_once(timeout_sec=0.05)
         return False
@@ -282,8 +291,10 @@ def main(argv=None):
         node = Player(bag, args)
         executor = SingleThreadedExecutor()
         executor.add_node(node)
-        if args.wait_for and not node.wait_for_subscribers(executor, args.wait_for):
-            print(f'{PROG}: no subscriber on {" ".join(args.wait_for)} after 30 s; playing',
+        if args.wait_for and not node.wait_for_subscribers(executor, args.wait_for,
+                                                            args.wait_count):
+            print(f'{PROG}: not {args.wait_count} subscriber(s) on each of '
+                  f'{" ".join(args.wait_for)} after 30 s; playing',
                   file=sys.stderr)
         node.play(executor)
     except BagReadError as err:

@@ -20,6 +20,7 @@ import argparse
 import copy
 import datetime
 import os
+import re
 import sys
 import time
 
@@ -189,11 +190,16 @@ def replay_controller(a):
             raise BagReadError(f'{src_bag}: {executable} publishes no topic of the bag '
                                'to compare with')
         wait_for_recorder(node, answers)
-        time.sleep(1.0)           # its own subscriptions finish matching the player's topics
+        # The player starts once each topic the controller reads from the bag is matched to
+        # both it and the recorder: a sample sent before the match would be lost to it.
+        exclude = r'(/cmd/|^/diagnostics$|^/rosout$)'
+        inputs = sorted({t for t, _ in node.get_subscriber_names_and_types_by_node(
+            entry.get('name') or executable, ns) if t in bag.topics and
+            not re.search(exclude, t)} | {'/clock'})
         period = 1.0 / float(params.get('rate', scenario['control_rate']))
         player = graph.start('player', 'vessel_sim', 'player',
-                             [src_bag, '--exclude', r'(/cmd/|^/diagnostics$|^/rosout$)',
-                              '--rate', str(a.rate), '--wait-for', '/clock', '--delay', '1.0',
+                             [src_bag, '--exclude', exclude, '--rate', str(a.rate),
+                              '--wait-for', *inputs, '--wait-count', '2', '--delay', '0.5',
                               '--lockstep', *answers, '--lockstep-period', repr(period)])
         while player.poll() is None:
             rclpy.spin_once(node, timeout_sec=0.1)
