@@ -191,7 +191,8 @@ def replay_controller(a):
                                'to compare with')
         wait_for_recorder(node, answers)
         # The player starts once each topic the controller reads from the bag is matched to
-        # both it and the recorder: a sample sent before the match would be lost to it.
+        # both it and the recorder (a sample sent before the match would be lost to it), plus
+        # 1 s: our writer can see the match before the controller's reader does.
         exclude = r'(/cmd/|^/diagnostics$|^/rosout$)'
         inputs = sorted({t for t, _ in node.get_subscriber_names_and_types_by_node(
             entry.get('name') or executable, ns) if t in bag.topics and
@@ -199,7 +200,7 @@ def replay_controller(a):
         period = 1.0 / float(params.get('rate', scenario['control_rate']))
         player = graph.start('player', 'vessel_sim', 'player',
                              [src_bag, '--exclude', exclude, '--rate', str(a.rate),
-                              '--wait-for', *inputs, '--wait-count', '2', '--delay', '0.5',
+                              '--wait-for', *inputs, '--wait-count', '2', '--delay', '1.0',
                               '--lockstep', *answers, '--lockstep-period', repr(period)])
         while player.poll() is None:
             rclpy.spin_once(node, timeout_sec=0.1)
