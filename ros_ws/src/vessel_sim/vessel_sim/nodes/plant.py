@@ -54,6 +54,7 @@ from . import ros_convert
 from .common import CLOCK_QOS, NUDGE_AFTER, RELIABLE, Diagnostics, declare_checked, \
     fill_message, run_node, stopped_by_signal
 
+STEADY_GRAPH = 0.5   # [s] wall: a lockstep start waits until the graph is this long unchanged
 COMMAND_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                          history=HistoryPolicy.KEEP_LAST)
 
@@ -187,9 +188,10 @@ class Plant(Node):
         self.absent = set()        # lockstep topics not waited for since a lockstep timeout
         self._nudge = True         # until the first lockstep round completes (start-up losses)
         self._seq = 0
+        self.command_subs = {}
         for topic, (msg_type, names, extract) in COMMAND_TOPICS.items():
             if any(n in fields for n in names):
-                self.create_subscription(
+                self.command_subs[topic] = self.create_subscription(
                     msg_type, topic,
                     lambda m, tp=topic, ex=extract: self._on_command(tp, m, ex, live=True),
                     COMMAND_QOS)
@@ -425,31 +427,35 @@ class Plant(Node):
             executor.spin_once(timeout_sec=0.01)
 
     def _wait_for_graph(self, executor):
+        strict = bool(self.lockstep_topics or self.wait_for_node)
+        pubs = [self.clock_pub, self.odom_pub, self.state_pub, self.act_pub,
+                self.diag.pub] + [p for p, _ in self.sensor_pubs.values()]
         deadline = time.monotonic() + self.startup_timeout
+        graph, steady_since, waiting = None, time.monotonic(), []
         while rclpy.ok() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
-            waiting = [tp for tp in self.lockstep_topics if self.count_publishers(tp) == 0]
-            pubs = [self.clock_pub, self.odom_pub, self.state_pub, self.act_pub,
-                    self.diag.pub] + [p for p, _ in self.sensor_pubs.values()]
+            # a lockstep command publisher must be known, and matched to our subscription
+            waiting = [tp for tp in self.lockstep_topics if self.count_publishers(tp) == 0 or
+                       self.command_subs[tp].get_publisher_count() < self.count_publishers(tp)]
             if self.wait_for_node:
                 waiting += [p.topic_name for p in pubs if not any(
                     i.node_name == self.wait_for_node
                     for i in self.get_subscriptions_info_by_topic(p.topic_name))]
-            if self.lockstep_topics or self.wait_for_node:
+            if strict:
                 # every subscriber the graph knows must be matched before the first sample,
                 # or a controller may miss the samples of t = 0 (and a lockstep run diverge)
                 waiting += [p.topic_name for p in pubs
                             if p.get_subscription_count() < self.count_subscribers(p.topic_name)]
-            if not waiting:
-                break
-        else:
-            if rclpy.ok():
-                self.get_logger().warning(f'starting without subscribers/publishers on {waiting}')
-        # let the matched endpoints finish their handshakes before the first sample
-        end = time.monotonic() + (0.5 if (self.lockstep_topics or self.wait_for_node) else 0.0)
-        while time.monotonic() < end:
-            executor.spin_once(timeout_sec=0.05)
-
+            # A node's endpoints are not all discovered at once (a controller's dvl reader was
+            # seen after its imu reader, and missed the t = 0 sample): start only once the
+            # graph has stayed the same for STEADY_GRAPH with everything matched.
+            now_graph = [self.count_subscribers(p.topic_name) for p in pubs]
+            if waiting or now_graph != graph:
+                graph, steady_since = now_graph, time.monotonic()
+            elif not strict or time.monotonic() - steady_since >= STEADY_GRAPH:
+                return
+        if rclpy.ok():
+            self.get_logger().warning(f'starting without subscribers/publishers on {waiting}')
 
 def main(args=None):
     # FastDDS: write each sample inside publish(), in program order. With the rmw's default
