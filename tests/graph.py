@@ -13,6 +13,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, 'ros_ws', 'src', 'vessel_sim'))
 from vessel_sim.tools.ros2run import executable_path  # noqa: E402
+from vessel_sim.tools.run import stop_process  # noqa: E402
 
 _BASE = int(os.environ.get('VESSEL_TEST_DOMAIN_BASE', os.getpid() % 50))
 _counter = itertools.count()
@@ -55,14 +56,7 @@ class RosGraph:
         return ''
 
     def stop(self, proc, sig=signal.SIGINT, timeout=10.0):
-        if proc.poll() is None:
-            proc.send_signal(sig)
-            try:
-                proc.wait(timeout)
-            except subprocess.TimeoutExpired:
-                proc.kill()
-                proc.wait()
-        return proc.returncode
+        return stop_process(proc, sig, timeout)
 
     def close(self):
         for proc, log in self.procs:

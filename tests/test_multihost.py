@@ -20,6 +20,7 @@ import pytest
 from graph import ROOT, RosGraph
 from vessel_sim.bag.series import read_series
 from vessel_sim.tools.ros2run import executable_path
+from vessel_sim.tools.run import stop_process
 
 # host A runs no controller: the scenario's two run on host B
 SETS = ['duration=20', 'metrics=null', 'plots=null', 'nodes=[]']
@@ -99,13 +100,7 @@ def test_station_keeping_loop_closes_across_two_hosts(two_hosts, tmp_path):
         rx, tx = (n - b for n, b in zip(counters(host_a, veth_a), before))
     finally:
         for p in controllers:
-            p.send_signal(signal.SIGINT)
-        for p in controllers:
-            try:
-                p.wait(10)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait()
+            stop_process(p)
         for log in logs:
             log.close()
     print(f'two hosts: 20 s simulated in {wall:.1f} s wall; link A<-B {rx / 1e3:.0f} kB, '

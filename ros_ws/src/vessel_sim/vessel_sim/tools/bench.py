@@ -20,7 +20,6 @@ import json
 import os
 import re
 import resource
-import signal
 import subprocess
 import sys
 import tempfile
@@ -198,6 +197,7 @@ def scaling(counts=(1, 4, 10), duration=10.0):
     from geometry_msgs.msg import PoseStamped
     from vessel_control.nodes.controller import SETPOINT_QOS
     from .ros2run import executable_path
+    from .run import stop_process
     print(f'== scaling: n ROVs in one graph (plant + station keeping + allocator each, one '
           f'recorder), lockstep, {duration:g} s each, {os.cpu_count()} cores')
     env_text = json.dumps({'current': {'speed': 0.3, 'direction': 1.5707963},
@@ -244,14 +244,8 @@ def scaling(counts=(1, 4, 10), duration=10.0):
             while any(p.poll() is None for p in procs[plants:]):
                 rclpy.spin_once(node, timeout_sec=0.1)
             wall = time.monotonic() - wall0
-            for p in procs[:plants]:
-                p.send_signal(signal.SIGINT)
             for p in procs:
-                try:
-                    p.wait(20)
-                except subprocess.TimeoutExpired:
-                    p.kill()
-                    p.wait()
+                stop_process(p, timeout=20)
             cpu = _children_cpu() - cpu0
             rtfs = []
             for log in logs[plants:]:

@@ -35,6 +35,19 @@ def ros_args(ns, params, name=None):
     return args
 
 
+def stop_process(proc, sig=signal.SIGINT, timeout=10.0):
+    """Ask a child to stop (SIGINT: a node's clean shutdown), kill it after `timeout` s; returns
+    its exit code."""
+    if proc.poll() is None:
+        proc.send_signal(sig)
+        try:
+            proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+    return proc.returncode
+
+
 class Graph:
     """The child processes of one run, their logs, and an orderly shutdown."""
 
@@ -52,14 +65,8 @@ class Graph:
         return proc
 
     def stop(self, timeout=10.0):
-        for label, proc, _ in reversed(self.procs):
-            if proc.poll() is None:
-                proc.send_signal(signal.SIGINT)
-                try:
-                    proc.wait(timeout)
-                except subprocess.TimeoutExpired:
-                    proc.kill()
-                    proc.wait()
+        for _, proc, _ in reversed(self.procs):
+            stop_process(proc, timeout=timeout)
         for _, _, log in self.procs:
             log.close()
 
