@@ -434,9 +434,10 @@ class Plant(Node):
         graph, steady_since, waiting = None, time.monotonic(), []
         while rclpy.ok() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
+            known = [self.count_subscribers(p.topic_name) for p in pubs]
             # a lockstep command publisher must be known, and matched to our subscription
-            waiting = [tp for tp in self.lockstep_topics if self.count_publishers(tp) == 0 or
-                       self.command_subs[tp].get_publisher_count() < self.count_publishers(tp)]
+            waiting = [tp for tp in self.lockstep_topics if not
+                       0 < self.count_publishers(tp) <= self.command_subs[tp].get_publisher_count()]
             if self.wait_for_node:
                 waiting += [p.topic_name for p in pubs if not any(
                     i.node_name == self.wait_for_node
@@ -444,18 +445,18 @@ class Plant(Node):
             if strict:
                 # every subscriber the graph knows must be matched before the first sample,
                 # or a controller may miss the samples of t = 0 (and a lockstep run diverge)
-                waiting += [p.topic_name for p in pubs
-                            if p.get_subscription_count() < self.count_subscribers(p.topic_name)]
+                waiting += [p.topic_name for p, n in zip(pubs, known)
+                            if p.get_subscription_count() < n]
             # A node's endpoints are not all discovered at once (a controller's dvl reader was
             # seen after its imu reader, and missed the t = 0 sample): start only once the
             # graph has stayed the same for STEADY_GRAPH with everything matched.
-            now_graph = [self.count_subscribers(p.topic_name) for p in pubs]
-            if waiting or now_graph != graph:
-                graph, steady_since = now_graph, time.monotonic()
+            if waiting or known != graph:
+                graph, steady_since = known, time.monotonic()
             elif not strict or time.monotonic() - steady_since >= STEADY_GRAPH:
                 return
         if rclpy.ok():
             self.get_logger().warning(f'starting without subscribers/publishers on {waiting}')
+
 
 def main(args=None):
     # FastDDS: write each sample inside publish(), in program order. With the rmw's default
