@@ -54,7 +54,7 @@ from . import ros_convert
 from .common import CLOCK_QOS, NUDGE_AFTER, RELIABLE, Diagnostics, declare_checked, \
     fill_message, run_node, stopped_by_signal
 
-STEADY_GRAPH = 0.5   # [s] wall: a lockstep start waits until the graph is this long unchanged
+STEADY_GRAPH = 1.0   # [s] wall: a lockstep start waits until the graph is this long unchanged
 COMMAND_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                          history=HistoryPolicy.KEEP_LAST)
 
