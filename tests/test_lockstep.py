@@ -280,3 +280,34 @@ def test_no_last_tick_before_the_coordinator_announces_it():
     ledger = reader_ledger()
     ledger.update(plant_tick(0, -1, {IMU: 1}, ROSTER))
     assert held_to_the_end(ledger, {IMU: 5}) is None
+
+
+def test_a_reader_too_far_behind_holds_the_tick_until_it_reports_progress():
+    c, held, count = started()
+    c.on_announcement(hello(REC, 4, ['*', IMU], [], peers=[PLANT, SK, ALLOC], period=0))
+    c.on_announcement(hello(SK, 1, [IMU], [WRENCH], peers=[PLANT, ALLOC, REC]))
+    c.on_announcement(hello(ALLOC, 2, [WRENCH], [THRUST], peers=[PLANT, SK, REC]))
+    assert c.admit(0, True) == [REC]
+    lag = c.reader_lag_ns
+    assert lag == 100 * 10 * MS                                # 100 of the plant's 10 ms ticks
+    assert not c.readers_behind(lag - 10 * MS)
+    assert c.readers_behind(lag)                               # it has read nothing yet
+    assert c.waiting(lag + 10 * MS, lag, count) == ([REC], [])     # nobody else ticks there
+    c.on_announcement(Announcement(REC, 4, inputs=('*', IMU), ready=True, stamp_ns=500 * MS))
+    assert not c.readers_behind(lag + 500 * MS)
+    assert c.waiting(lag + 490 * MS, lag, count) == ([], [])
+    assert c.readers_behind(lag + 510 * MS)
+    # progress is not the last tick: that one the reader announces as final
+    last = 2 * lag + 10 * MS
+    c.on_announcement(Announcement(REC, 4, inputs=('*', IMU), ready=True, stamp_ns=last))
+    assert c.waiting(last, lag, count, final=True) == ([REC], [])
+    c.on_announcement(Announcement(REC, 4, inputs=('*', IMU), ready=True, stamp_ns=last,
+                                   final=True))
+    assert c.waiting(last, lag, count, final=True) == ([], [])
+
+
+def test_a_reader_may_lag_as_far_as_the_coordinator_is_told():
+    c = Coordinator(PLANT, 7, [], [IMU], 1, (), reader_lag_ns=1000 * MS)
+    c.on_announcement(hello(REC, 4, ['*'], [], peers=[PLANT], period=0))
+    assert c.start(True)
+    assert not c.readers_behind(1000 * MS - 1) and c.readers_behind(1000 * MS)

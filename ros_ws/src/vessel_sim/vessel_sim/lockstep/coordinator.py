@@ -9,13 +9,19 @@ Ticks: the coordinator announces at every tick of an admitted participant, and a
 until every participant ticking there has announced it and the commands announced for its
 inputs are held. At the last tick it also waits for the readers that never tick (the recorder)
 to announce that they hold everything announced over the run.
+Flow control: a reader that never ticks reports how far it has read (the coordinator's latest
+tick it has taken); the coordinator waits at any tick more than READER_LAG_TICKS of its own
+ticks ahead of that, so that the reader's backlog stays within the graph's QoS history and a slow
+recorder loses nothing. Waiting only paces the run: what is computed does not change.
 """
 from .ledger import Ledger
-from .protocol import ALL_TOPICS, RosterEntry
+from .protocol import ALL_TOPICS, READER_LAG_TICKS, RosterEntry
 
 
 class Coordinator:
-    def __init__(self, name, instance, inputs, outputs, period_ns, expected=()):
+    def __init__(self, name, instance, inputs, outputs, period_ns, expected=(), reader_lag_ns=None):
+        """`reader_lag_ns`: how far a reader that never ticks may fall behind (default
+        READER_LAG_TICKS periods)."""
         self.name, self.instance = name, instance
         self.inputs, self.outputs = list(inputs), list(outputs)
         self.period_ns = int(period_ns)
@@ -24,6 +30,8 @@ class Coordinator:
         self.roster = {}            # name -> RosterEntry
         self.absent = {}            # name -> announcements heard when it was declared absent
         self.started = False
+        self.reader_lag_ns = READER_LAG_TICKS * self.period_ns if reader_lag_ns is None \
+            else int(reader_lag_ns)
 
     def on_announcement(self, a):
         return self.ledger.update(a)
@@ -114,17 +122,32 @@ class Coordinator:
                 return True
         return False
 
+    def readers_behind(self, t_ns):
+        """True when a reader that never ticks has read less than t_ns - reader_lag_ns."""
+        return any(self._reader_late(name, t_ns, False) for name in self.roster)
+
+    def _reader_late(self, name, t_ns, final):
+        a = self.ledger.latest.get(name)
+        if a is None or a.period_ns > 0 or not a.inputs:
+            return False
+        if final:
+            return not (a.final and a.stamp_ns >= t_ns)
+        return a.stamp_ns < t_ns - self.reader_lag_ns
+
     def waiting(self, t_ns, lo_ns, held, final=False):
         """(participants that have not announced tick t_ns, input topics short of the messages
         announced for (lo_ns, t_ns]); `held(topic, lo, hi)` counts what the coordinator holds;
-        `final`: the run's last tick, which the readers that never tick announce too."""
+        `final`: the run's last tick, which the readers that never tick announce too (before
+        it, they are waited for only when too far behind)."""
         late = []
         for name, entry in sorted(self.roster.items()):
             a = self.ledger.latest.get(name)
             period = a.period_ns if a is not None else 0
-            ticks = period > 0 and t_ns >= entry.since_ns and t_ns % period == 0
-            reader = final and period == 0 and a is not None and bool(a.inputs)
-            if (ticks or reader) and not self.ledger.reached(name, entry.instance, t_ns):
+            if period > 0:
+                if t_ns >= entry.since_ns and t_ns % period == 0 and \
+                        not self.ledger.reached(name, entry.instance, t_ns):
+                    late.append(name)
+            elif self._reader_late(name, t_ns, final):
                 late.append(name)
         short = []
         for topic in self.inputs:

@@ -13,6 +13,13 @@ from dataclasses import dataclass, field
 # then requires it to know every participant that publishes, and to be matched to them.
 ALL_TOPICS = '*'
 
+# A reader that never ticks (the recorder) announces, as its stamp, the coordinators' latest tick
+# it has taken, at least every READER_REPORT_TICKS of their ticks; a coordinator waits for it
+# once READER_LAG_TICKS of its ticks ahead. The lag bounds the reader's backlog per publisher
+# (at most one sample per topic and tick) well below the graph's QoS history (1000).
+READER_LAG_TICKS = 100
+READER_REPORT_TICKS = 10
+
 
 @dataclass(frozen=True)
 class RosterEntry:

@@ -10,13 +10,15 @@ from .lockstep_msg import from_msg, to_bytes
 
 
 class CoordinatorLink:
-    def __init__(self, node, outputs, inputs, period_ns, expected, held, namespace=''):
+    def __init__(self, node, outputs, inputs, period_ns, expected, held, namespace='',
+                 reader_lag_ns=None):
         """`outputs`: {topic: publisher}, `inputs`: {topic: subscription} (fully qualified);
         `held(topic, lo, hi)`: inputs held stamped in (lo, hi]; `namespace`: where to announce
-        ('' : the node's own)."""
+        ('' : the node's own); `reader_lag_ns`: see Coordinator."""
         self.outputs, self.inputs, self.held = outputs, inputs, held
         self.coordinator = Coordinator(node.get_fully_qualified_name(), new_instance(),
-                                       list(inputs), list(outputs), period_ns, expected)
+                                       list(inputs), list(outputs), period_ns, expected,
+                                       reader_lag_ns)
         topic = f'{namespace.rstrip("/")}/{LOCKSTEP_TOPIC}' if namespace else LOCKSTEP_TOPIC
         self.pub = node.create_publisher(LockstepAnnouncement, topic, LOCKSTEP_QOS)
         node.create_subscription(LockstepAnnouncement, topic, self._on_announcement, LOCKSTEP_QOS)

@@ -186,6 +186,7 @@ class Plant:
         world = self.world
         end = world.end_ns(self.duration)
         wall0 = time.monotonic()
+        lockstep = self.mode == 'lockstep'
         k = 0
         while rclpy.ok():
             t = world.t_ns
@@ -199,7 +200,8 @@ class Plant:
                 for vn in self.nodes:
                     vn.release()
             self.clock_pub.publish(convert.clock(t))
-            ticking = [vn for vn in self.nodes if vn.coordinator.announces_at(t) or final]
+            ticking = [vn for vn in self.nodes if vn.coordinator.announces_at(t) or final or
+                       (lockstep and vn.coordinator.readers_behind(t))]
             compat_point = k % self.period_every == 0
             for vn in ticking:
                 vn.link.tick(t, final)

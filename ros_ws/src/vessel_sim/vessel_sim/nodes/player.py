@@ -40,6 +40,7 @@ from .coordinator_link import CoordinatorLink
 from .recorder import message_class
 
 PROG = 'player'
+READER_LAG_NS = 1_000_000_000
 
 
 def parse_args(argv):
@@ -145,9 +146,10 @@ class Player(Node):
         links = []
         for ns in spaces:
             expected = [n for n in participants if n.startswith(ns + '/') or n.count('/') == 1]
-            # period 1 ns: the player's ticks are wherever a participant has one
+            # period 1 ns: the player's ticks are wherever a participant has one; a recorder
+            # may fall 1 s of bag time behind (at most a few hundred samples per topic)
             links.append(CoordinatorLink(self, outputs, {}, 1, expected, lambda *_: 0,
-                                         namespace=ns))
+                                         namespace=ns, reader_lag_ns=READER_LAG_NS))
         return links
 
     def _start_lockstep(self, executor, timeout=30.0):
@@ -294,7 +296,8 @@ class Player(Node):
                 for link in self.links:
                     link.count(self.pubs[topic].topic_name if topic else '/clock')
                 if topic is None or topic == '/clock':
-                    if any(link.coordinator.announces_at(t_ns) for link in self.links):
+                    if any(link.coordinator.announces_at(t_ns) or
+                           link.coordinator.readers_behind(t_ns) for link in self.links):
                         tick = t_ns
                     self._wait_answers(executor, t_ns)
             if not args.loop or self.links:

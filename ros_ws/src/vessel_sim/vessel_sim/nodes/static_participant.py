@@ -2,14 +2,16 @@
 publishing its setpoints. It takes part in the start-up handshake of docs/lockstep.md so that
 nothing it reads or publishes is lost at t = 0: it announces, on the `_lockstep` topic of each
 namespace it joins, what it reads and what it has published in total, and whether all its
-endpoints towards the participants it knows are matched. It is never waited for at a tick,
-except the last: a reader (the recorder) then announces that tick once it holds every message
-announced on its topics over the run, so the run ends only when everything is recorded.
+endpoints towards the participants it knows are matched. A reader (the recorder) announces how
+far it has read: the coordinators' latest tick it has taken, every READER_REPORT_TICKS of their
+ticks; a coordinator waits for it only when it falls too far behind, and at the last tick, which
+the reader announces once it holds every message announced on its topics over the run, so the
+run ends only when everything is recorded.
 """
 from vessel_msgs.msg import LockstepAnnouncement
 
 from ..lockstep import Announcement, Ledger
-from ..lockstep.protocol import ALL_TOPICS, new_instance
+from ..lockstep.protocol import ALL_TOPICS, READER_REPORT_TICKS, new_instance
 from ..lockstep.reader import held_to_the_end
 from .common import LOCKSTEP_QOS, LOCKSTEP_TOPIC
 from .lockstep_msg import from_msg, to_bytes
@@ -34,6 +36,7 @@ class StaticParticipant:
         self.namespaces = {}    # ns -> announcement publisher
         self.received = {}      # topic -> messages received (of the inputs)
         self.final_ns = -1      # the last tick, once announced as held
+        self.progress_ns = -1   # a reader: the coordinators' latest tick taken, as announced
         self._final_pending = False     # a coordinator announced its last tick
         self._before_start = True       # no coordinator has announced a tick yet
         self._announced = None
@@ -79,8 +82,19 @@ class StaticParticipant:
             self._before_start &= not a.coordinator
         if a.coordinator and a.final and self.inputs and self.final_ns < 0:
             self._final_pending = True
+        elif a.coordinator and self.inputs and self.final_ns < 0 and \
+                a.stamp_ns >= self.progress_ns + READER_REPORT_TICKS * a.period_ns:
+            self._report_progress()
         if self._final_pending:
             self._try_final()
+
+    def _report_progress(self):
+        """Announce how far it has read: the tick every coordinator has reached (the
+        announcements are taken in the order they arrived, with the samples they count)."""
+        t = min(a.stamp_ns for a in self.ledger.latest.values() if a.coordinator)
+        if t > self.progress_ns:
+            self.progress_ns = t
+            self.evaluate()
 
     def _try_final(self):
         """Announce the last tick once everything announced over the run is held."""
@@ -113,17 +127,19 @@ class StaticParticipant:
         """Announce again (in every namespace) when readiness or what we know changed (also a
         matched-event callback)."""
         state = (self.ready(), tuple(sorted(self.ledger.latest)), tuple(sorted(self.inputs)),
-                 tuple((t, n) for t, (_, n) in sorted(self.outputs.items())))
+                 tuple((t, n) for t, (_, n) in sorted(self.outputs.items())), self.progress_ns,
+                 self.final_ns)
         if state == self._announced:
             return
         self._announced = state
-        ready, peers, inputs, outputs = state
+        ready, peers, inputs, outputs = state[:4]
         if self.reads_all:
             inputs = (ALL_TOPICS,) + inputs
         msg = to_bytes(Announcement(
             source=self.name, instance=self.instance, period_ns=0, inputs=inputs,
             outputs=tuple(t for t, _ in outputs), peers=peers, ready=ready,
-            stamp_ns=self.final_ns, counts=tuple(n for _, n in outputs),
+            stamp_ns=self.final_ns if self.final_ns >= 0 else self.progress_ns,
+            counts=tuple(n for _, n in outputs),
             final=self.final_ns >= 0))
         for pub in self.namespaces.values():
             pub.publish(msg)
