@@ -48,6 +48,7 @@ def test_kinematics_surge_at_heading_moves_along_heading():
     eta = np.array([0, 0, 0, 0, 0, math.radians(30.0)])
     nu = np.array([2.0, 0, 0, 0, 0, 0])
     d = kinematics(eta, nu)
-    np.testing.assert_allclose(d[0:2], [2 * math.cos(math.radians(30)), 2 * math.sin(math.radians(30))])
+    np.testing.assert_allclose(d[0:2], [2 * math.cos(math.radians(30)),
+                                        2 * math.sin(math.radians(30))])
     R = rotation_ned_from_body(0.3, -0.2, 1.0)
     np.testing.assert_allclose(R.T @ R, np.eye(3), atol=1e-12)

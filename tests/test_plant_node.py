@@ -107,7 +107,7 @@ def test_invalid_parameter_exits_with_one_line(param, value, needle, tmp_path):
                           '-p', f'{param}:={value}'], env=g.env, capture_output=True, text=True,
                          timeout=60)
     assert out.returncode == 2
-    lines = [l for l in out.stderr.splitlines() if l.strip()]
+    lines = [line for line in out.stderr.splitlines() if line.strip()]
     assert len(lines) == 1, out.stderr
     assert needle in lines[0] and 'allowed' in lines[0]
 

@@ -24,7 +24,8 @@ def check_command(fields, values):
         if not np.all(np.isfinite(arr)):
             raise CommandRejected(f"'{name}' is not finite: {arr.tolist()}")
         if spec.integer:
-            if not np.all(arr == np.round(arr)) or np.any(arr < spec.low) or np.any(arr > spec.high):
+            if (not np.all(arr == np.round(arr))
+                    or np.any(arr < spec.low) or np.any(arr > spec.high)):
                 raise CommandRejected(f"'{name}' = {arr.tolist()} is not an integer in "
                                       f"[{spec.low:g}, {spec.high:g}]")
         clipped = np.clip(arr, spec.low, spec.high)

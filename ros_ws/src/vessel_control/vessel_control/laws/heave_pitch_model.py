@@ -56,7 +56,7 @@ def heave_pitch_model(params, speed, full=False, zq_term='corrected'):
     if not isinstance(coefs, dict):
         raise ParameterError('coefficients', coefs, 'a mapping of primed coefficients')
     c = {k: _number(coefs, k) for k in _COEFS}
-    l = _number(params, 'length', 0.0)
+    L = _number(params, 'length', 0.0)
     rho = _number(params, 'water_density', 0.0)
     m = _number(params, 'm_prime', 0.0)
     Iy = _number(params, 'Iy_prime', 0.0)
@@ -67,19 +67,19 @@ def heave_pitch_model(params, speed, full=False, zq_term='corrected'):
     a, d = m - c['Zwdot'], Iy - c['Mqdot']     # diagonal of the primed acceleration matrix
     det = d * a - c['Mwdot'] * c['Zqdot']     # (I'y - M'qdot)(m' - Z'wdot) - M'wdot Z'qdot
     zq = c['Zq'] + (m if zq_term == 'corrected' else 0.0)
-    A11 = (d * c['Zw'] + c['Zqdot'] * c['Mw']) * U / (l * det)
-    A12 = (c['Mwdot'] * c['Zw'] + a * c['Mw']) * U / (l ** 2 * det)
+    A11 = (d * c['Zw'] + c['Zqdot'] * c['Mw']) * U / (L * det)
+    A12 = (c['Mwdot'] * c['Zw'] + a * c['Mw']) * U / (L ** 2 * det)
     A21 = (d * zq + c['Zqdot'] * c['Mq']) * U / det
-    A22 = (c['Mwdot'] * zq + a * c['Mq']) * U / (l * det)
-    B11 = (d * c['Zds'] + c['Zqdot'] * c['Mds']) * U ** 2 / (l * det)
-    B12 = (c['Mwdot'] * c['Zds'] + a * c['Mds']) * U ** 2 / (l ** 2 * det)
-    B21 = (d * c['Zdb'] + c['Zqdot'] * c['Mdb']) * U ** 2 / (l * det)
-    B22 = (c['Mwdot'] * c['Zdb'] + a * c['Mdb']) * U ** 2 / (l ** 2 * det)
-    m_theta = zB * m * g / l                  # z_B B sin(theta) / ((rho/2) l^5), linearised
+    A22 = (c['Mwdot'] * zq + a * c['Mq']) * U / (L * det)
+    B11 = (d * c['Zds'] + c['Zqdot'] * c['Mds']) * U ** 2 / (L * det)
+    B12 = (c['Mwdot'] * c['Zds'] + a * c['Mds']) * U ** 2 / (L ** 2 * det)
+    B21 = (d * c['Zdb'] + c['Zqdot'] * c['Mdb']) * U ** 2 / (L * det)
+    B22 = (c['Mwdot'] * c['Zdb'] + a * c['Mdb']) * U ** 2 / (L ** 2 * det)
+    m_theta = zB * m * g / L                  # z_B B sin(theta) / ((rho/2) l^5), linearised
     hydro = np.array([c['Zqdot'] * zB * m * g / det, a * m_theta / det])
     # a downward force F at the CG: F / ((rho/2) l^3) on the Z row, through the same inverse
-    f = 1.0 / (0.5 * rho * l ** 3)
-    heave_force = np.array([d * f / det, c['Mwdot'] / l * f / det])
+    f = 1.0 / (0.5 * rho * L ** 3)
+    heave_force = np.array([d * f / det, c['Mwdot'] / L * f / det])
 
     A = np.array([[0.0, 1.0, 0.0, 0.0],
                   [0.0, A11, 0.0, A21],

@@ -1,4 +1,5 @@
-"""`ros2 run vessel_control foil_height`: the lockstep shell around vessel_control/controllers/foil_height.py."""
+"""`ros2 run vessel_control foil_height`: the lockstep shell around
+vessel_control/controllers/foil_height.py."""
 from vessel_sim.nodes.participant import main_for
 
 from ..controllers.foil_height import FoilHeight

@@ -1,4 +1,5 @@
-"""`ros2 run vessel_control station_keeping`: the lockstep shell around vessel_control/controllers/station_keeping.py."""
+"""`ros2 run vessel_control station_keeping`: the lockstep shell around
+vessel_control/controllers/station_keeping.py."""
 from vessel_sim.nodes.participant import main_for
 
 from ..controllers.station_keeping import StationKeeping

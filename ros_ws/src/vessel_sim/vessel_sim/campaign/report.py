@@ -45,7 +45,8 @@ def summary_md(df, measures, parameters, title):
     counts = df['status'].value_counts().to_dict()
     lines = [f'# {title}', '',
              f"{len(df)} cases: {counts.get('ok', 0)} ok, {counts.get('failed', 0)} failed, "
-             f"{counts.get('timeout', 0)} timed out; commit {', '.join(sorted(set(map(str, df['commit']))))}.",
+             f"{counts.get('timeout', 0)} timed out; "
+             f"commit {', '.join(sorted(set(map(str, df['commit']))))}.",
              '', '| measure | n | mean | std | p5 | p50 | p95 | largest (case, seed, parameters) |',
              '|---|---|---|---|---|---|---|---|']
     ok = df[df['status'] == 'ok']

@@ -2,7 +2,7 @@
 
 The environment is configured from the `environment` section of a scenario (SI, NED, angles in rad):
 
-    current: {speed: 0.3, direction: 1.5708,          # direction the water flows TOWARDS, from north
+    current: {speed: 0.3, direction: 1.5708,          # direction it flows TOWARDS, from north
               variation: {amplitude: 0.05, period: 300.0}}   # optional slow sinusoidal speed change
     wind: {speed: 12.0, direction: 2.53}              # true wind, direction it comes FROM
     seabed_depth: 15.0                                # [m] flat seabed, .inf for none

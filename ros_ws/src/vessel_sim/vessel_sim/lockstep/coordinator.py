@@ -128,7 +128,8 @@ class Coordinator:
                 late.append(name)
         short = []
         for topic in self.inputs:
-            producers = {n: self.roster[n].instance for n in self.ledger.producers(topic, self.roster)
+            producers = {n: self.roster[n].instance
+                         for n in self.ledger.producers(topic, self.roster)
                          if self.roster[n].since_ns <= t_ns}
             if held(topic, lo_ns, t_ns) < self.ledger.expected(topic, lo_ns, t_ns, producers):
                 short.append(topic)

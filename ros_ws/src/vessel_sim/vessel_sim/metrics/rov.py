@@ -58,11 +58,12 @@ def station_keeping(series, scenario, settle_time=30.0):
     if act is not None:
         thrusts = np.array([act[k] for k in sorted(act) if k.startswith('thruster_thrust.')])
         flags = np.array([act[k] for k in sorted(act) if k.startswith('thruster_saturated.')])
-        model = load_vessel_config('rov', overrides={f'model.{k}': v for k, v in
-                                                      (scenario.get('model') or {}).items()})['model']
+        overrides = {f'model.{k}': v for k, v in (scenario.get('model') or {}).items()}
+        model = load_vessel_config('rov', overrides=overrides)['model']
         at_limit = (thrusts >= 0.99 * model['thrust_forward_max']) | \
             (thrusts <= -0.99 * model['thrust_reverse_max'])
-        saturated = np.any(at_limit, axis=0) | (np.any(flags > 0.5, axis=0) if flags.size else False)
+        flagged = np.any(flags > 0.5, axis=0) if flags.size else False
+        saturated = np.any(at_limit, axis=0) | flagged
         out.update({
             'thrust_mean_abs_n': [_r(v) for v in np.mean(np.abs(thrusts), axis=1)],
             'thrust_max_abs_n': [_r(v) for v in np.max(np.abs(thrusts), axis=1)],

@@ -125,14 +125,15 @@ class VesselModel:
         """Initial state from a dict with any of north, east, down, roll, pitch, heading, u, v, w,
         p, q, r and the model's extra state names (SI, rad)."""
         initial = dict(initial or {})
-        names = ('north', 'east', 'down', 'roll', 'pitch', 'heading', 'u', 'v', 'w', 'p', 'q', 'r') \
-            + tuple(self.extra_state_names)
+        names = ('north', 'east', 'down', 'roll', 'pitch', 'heading',
+                 'u', 'v', 'w', 'p', 'q', 'r') + tuple(self.extra_state_names)
         x = np.zeros(self.state_size)
         for i, n in enumerate(names):
             if n in initial:
                 x[i] = float(initial.pop(n))
         if initial:
-            raise ParameterError('initial.' + sorted(initial)[0], None, 'one of ' + ', '.join(names))
+            raise ParameterError('initial.' + sorted(initial)[0], None,
+                                 'one of ' + ', '.join(names))
         return x
 
     def default_command(self):

@@ -93,11 +93,11 @@ class SubmarineModel(VesselModel):
         self.design_speed = p('design_speed', 0.1, 30.0)
         self.eta_min_speed = p('eta_min_speed', 0.01, 5.0)
 
-        l, h = self.length, 0.5 * self.rho
-        self.hl = [h * l ** n for n in range(6)]          # (rho/2) l^n
+        length, h = self.length, 0.5 * self.rho
+        self.hl = [h * length ** n for n in range(6)]      # (rho/2) l^n
         self.mass = self.m_prime * self.hl[3]
         self.Ix, self.Iy, self.Iz = (i * self.hl[5] for i in inertia)
-        self.zB = self.zB_prime * l                        # CB relative to CG, + down
+        self.zB = self.zB_prime * length                   # CB relative to CG, + down
         self.buoyancy = self.mass * self.g                 # W = B (neutral)
         self.mass_matrix = self._mass_matrix()
 

@@ -1,8 +1,8 @@
 """A scenario's closed loop without ROS, in one process (`scripts/run SCENARIO --library`; the
 laws' log goes to out_dir/logs/library.log): the world's plants, the scenario's laws
 (controllers, manoeuvre driver; loaded by package and executable name as the container does),
-its setpoints and commands, on the tick semantics of the lockstep graph (docs/lockstep.md), writing the same bag as the graph: per topic, the same
-sequence of (log time, CDR bytes).
+its setpoints and commands, on the tick semantics of the lockstep graph (docs/lockstep.md),
+writing the same bag as the graph: per topic, the same sequence of (log time, CDR bytes).
 
 What the graph guarantees by its barrier, this loop does by construction: at each grid point the
 plants publish the samples due and /clock; at each tick of a law, the laws compute in the order

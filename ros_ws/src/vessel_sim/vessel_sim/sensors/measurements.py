@@ -13,7 +13,8 @@ import numpy as np
 @dataclass
 class ImuMeasurement:
     t: float
-    orientation: np.ndarray          # roll, pitch, heading [rad] (inclinometer + compass / vertical gyro)
+    orientation: np.ndarray          # roll, pitch, heading [rad]
+    #                                  (inclinometer + compass / vertical gyro)
     orientation_variance: np.ndarray  # per angle [rad^2]; -1 in element 0 when unavailable
     angular_velocity: np.ndarray     # body FRD [rad/s]
     angular_velocity_variance: np.ndarray
@@ -31,7 +32,8 @@ class PressureMeasurement:
 @dataclass
 class VelocityMeasurement:           # DVL bottom/water track, Doppler or speed log
     t: float
-    velocity: np.ndarray             # body FRD [m/s] (bottom track: over ground; water track: through water)
+    velocity: np.ndarray             # body FRD [m/s] (bottom track: over ground;
+    #                                  water track: through water)
     variance: np.ndarray             # per axis [m^2/s^2]
     bottom_lock: bool                # False: velocity not valid (not published)
     altitude: float                  # DVL altitude above the seabed [m], inf when unknown
@@ -40,7 +42,8 @@ class VelocityMeasurement:           # DVL bottom/water track, Doppler or speed 
 @dataclass
 class RangeMeasurement:              # altitude, forward range sonar, hydrofoil height sensor
     t: float
-    range: float                     # [m]; +inf nothing within max range, -inf closer than min range
+    range: float                     # [m]; +inf nothing within max range,
+    #                                  -inf closer than min range
     variance: float                  # [m^2]
     min_range: float
     max_range: float
@@ -61,6 +64,7 @@ class FixMeasurement:                # GNSS position
 class WindMeasurement:               # anemometer: apparent wind relative to the vessel
     t: float
     speed: float                     # [m/s]
-    angle: float                     # direction the wind comes FROM, relative to the bow, clockwise [rad]
+    angle: float                     # direction the wind comes FROM, relative to the bow,
+    #                                  clockwise [rad]
     velocity_body: np.ndarray        # apparent air velocity (where the air goes) in body FRD [m/s]
     variance: float                  # speed variance [m^2/s^2]

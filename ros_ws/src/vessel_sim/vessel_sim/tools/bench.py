@@ -257,7 +257,8 @@ def startup():
                             '--out', out, '--set', 'duration=0.5'], check=True,
                            stdout=subprocess.DEVNULL)
             times.append(time.monotonic() - t0)
-    print(f'0.5 s scenario: {min(times):.2f} s wall (best of 3; {", ".join(f"{t:.2f}" for t in times)})')
+    spread = ', '.join(f'{t:.2f}' for t in times)
+    print(f'0.5 s scenario: {min(times):.2f} s wall (best of 3; {spread})')
 
 
 def _children_cpu():

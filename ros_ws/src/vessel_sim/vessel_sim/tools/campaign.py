@@ -77,8 +77,8 @@ def main(argv=None):
     root = os.environ.get('VESSEL_ROOT', os.getcwd())
     out = os.path.abspath(a.out or os.path.join('campaigns', name))
     os.makedirs(out, exist_ok=True)
-    print(f'{len(cases)} cases of {campaign.scenario} ({"library" if campaign.library else "graph"})'
-          f' -> {out}', file=sys.stderr)
+    kind = 'library' if campaign.library else 'graph'
+    print(f'{len(cases)} cases of {campaign.scenario} ({kind}) -> {out}', file=sys.stderr)
     t0 = time.monotonic()
     rows = engine.run(campaign, out, root, workers=a.workers, scheduler=a.scheduler,
                       progress=engine.terminal_progress())
