@@ -1,4 +1,5 @@
-# Proposed extension [P] of /work/shared/models/hydrofoil.md section 6 (no thesis result to compare with).
+# Proposed extension [P] of the thesis runs (docs/hydrofoil.md#scenarios; no thesis result to
+# compare with).
 description: "P-T1: roll command +2 deg at t = 1 s, no heading control, 36 kt, 11.5 ft (30 s): roll, sideslip, yaw rate, heading"
 vessel: hydrofoil
 duration: 30.0

@@ -1,4 +1,5 @@
-# Proposed extension [P] of /work/shared/models/hydrofoil.md section 6 (no thesis result to compare with).
+# Proposed extension [P] of the thesis runs (docs/hydrofoil.md#scenarios; no thesis result to
+# compare with).
 description: "P-U1: heave-rate disturbance w(0) = 1 ft/s at 11.5 ft, 36 kt, nagara1974 law (10 s)"
 vessel: hydrofoil
 duration: 10.0

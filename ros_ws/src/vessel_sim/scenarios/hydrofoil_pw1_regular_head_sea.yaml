@@ -1,4 +1,5 @@
-# Proposed extension [P] of /work/shared/models/hydrofoil.md section 6 (no thesis result to compare with).
+# Proposed extension [P] of the thesis runs (docs/hydrofoil.md#scenarios; no thesis result to
+# compare with).
 description: "P-W1: regular head sea H = 2 ft, lambda = 150 ft at 36 kt and 11.5 ft, nagara1974 law (60 s)"
 vessel: hydrofoil
 duration: 60.0

@@ -1,4 +1,5 @@
-# Proposed extension [P] of /work/shared/models/hydrofoil.md section 6 (no thesis result to compare with).
+# Proposed extension [P] of the thesis runs (docs/hydrofoil.md#scenarios; no thesis result to
+# compare with).
 description: "P-W2: irregular head sea ITTC Hs = 4 ft, Tp = 5.5 s at 36 kt and 11.5 ft, nagara1974 law (120 s; --set nodes.0.parameters.mode=platform for the ride-control law)"
 vessel: hydrofoil
 duration: 120.0

@@ -1,4 +1,5 @@
-# Proposed extension [P] of /work/shared/models/hydrofoil.md section 6 (no thesis result to compare with).
+# Proposed extension [P] of the thesis runs (docs/hydrofoil.md#scenarios; no thesis result to
+# compare with).
 description: "P-W2 with the platform (ride-control) law: irregular head sea ITTC Hs = 4 ft, Tp = 5.5 s, same seed (120 s)"
 vessel: hydrofoil
 duration: 120.0

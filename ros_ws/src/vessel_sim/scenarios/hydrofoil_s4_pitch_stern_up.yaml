@@ -1,4 +1,4 @@
-# Source: Nagara (1974) thesis, section 6 of /work/shared/models/hydrofoil.md (36 kt, calm water,
+# Source: Nagara (1974) thesis, docs/hydrofoil.md#scenarios (36 kt, calm water,
 # K1 = 5 deg/ft, K2 = -98 deg/rad, K3 = -82 deg/rad, flaps +-5 deg, 0.025 s RK4).
 description: "S4 (thesis Fig. 27, the listing's own run): pitch recovery from 2 deg stern up at 11.5 ft, nagara1974 law (10 s)"
 vessel: hydrofoil

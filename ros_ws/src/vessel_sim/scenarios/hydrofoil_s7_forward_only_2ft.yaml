@@ -1,4 +1,4 @@
-# Source: Nagara (1974) thesis, section 6 of /work/shared/models/hydrofoil.md (36 kt, calm water,
+# Source: Nagara (1974) thesis, docs/hydrofoil.md#scenarios (36 kt, calm water,
 # K1 = 5 deg/ft, K2 = -98 deg/rad, K3 = -82 deg/rad, flaps +-5 deg, 0.025 s RK4).
 # Single-foil design of chapter IV: the +2.0 ft command is flown from 9.5 to 11.5 ft (the thesis's
 # start height is not legible; fixed incidences give equilibrium at any height) [I].

@@ -1,4 +1,4 @@
-# Container ship (TNO "Abel Tasman"), /work/shared/models/container_ship.md section 4.
+# Container ship (TNO "Abel Tasman"), docs/ship.md#manoeuvres.
 description: Turning circle, 20 deg port at 12 kn, calm
 vessel: ship
 duration: 1600.0

@@ -1,4 +1,4 @@
-# Container ship (TNO "Abel Tasman"), /work/shared/models/container_ship.md section 4.
+# Container ship (TNO "Abel Tasman"), docs/ship.md#manoeuvres.
 # Wind direction: where it comes FROM (Environment convention); initial course north.
 description: 'Report section 4.2 case IV: wind on the port beam, 12 m/s true wind; 35 deg port turn at
   8 kn, 3 loops (wind drift of the loop centre)'

@@ -1,4 +1,4 @@
-# Container ship (TNO "Abel Tasman"), /work/shared/models/container_ship.md section 4.
+# Container ship (TNO "Abel Tasman"), docs/ship.md#manoeuvres.
 description: Turning circle, 35 deg starboard at 8 kn, calm (ITTC advance, transfer, tactical and steady
   diameter; IMO check)
 vessel: ship

@@ -1,4 +1,4 @@
-# Container ship (TNO "Abel Tasman"), /work/shared/models/container_ship.md section 4.
+# Container ship (TNO "Abel Tasman"), docs/ship.md#manoeuvres.
 description: Zig-zag 20/20 at 12 kn, starboard first (overshoots, time to execute, period; IMO check)
 vessel: ship
 duration: 1370.0

@@ -1,4 +1,4 @@
-# Source: Drurey (1975) L567-581, Figs II-4, II-5 (submarine.md section 7, S1): the NSRDC
+# Source: Drurey (1975) L567-581, Figs II-4, II-5 (docs/submarine.md#scenarios, S1): the NSRDC
 # vertical-plane overshoot used to validate the re-coded simulation. Stern planes +20 deg (dive) at
 # t = 0 (at the plant's 5 deg/s: the thesis's plane rate is lost), reversed to -20 deg when the pitch
 # reaches 5 deg bow down, then held (one reversal). Fairwater planes and rudder at 0.

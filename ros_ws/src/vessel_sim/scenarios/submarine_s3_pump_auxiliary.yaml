@@ -1,5 +1,6 @@
 # Source: Drurey (1975) L653-657, Figs II-9, II-10 (S3): planes fixed, auxiliary tank pumped to
-# sea. Amount and rate are not stated: 2000 lb at 3860 lb/min is assumed (submarine.md S3 [INFER]).
+# sea. Amount and rate are not stated: 2000 lb at 3860 lb/min is assumed [INFER]
+# (docs/submarine.md#scenarios).
 description: "S3 (thesis Figs II-9, II-10): pump 2000 lb from the auxiliary tank to sea, planes fixed (250 s)"
 vessel: submarine
 mode: lockstep

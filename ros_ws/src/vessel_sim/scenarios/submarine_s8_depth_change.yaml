@@ -1,6 +1,7 @@
-# Source: Drurey (1975) L1514-1553, Figs III-15 to III-17 (submarine.md section 7, S8): the final
-# LQR design C = 10, D = 3000, E = 1 with the +-2 ft / +-10 deg error limiter and low-pass filtered
-# plane orders; 20 ft deeper at t = 0, 15 kn, all tanks empty (the boat is light: asymmetry).
+# Source: Drurey (1975) L1514-1553, Figs III-15 to III-17 (docs/submarine.md#scenarios, S8): the
+# final LQR design C = 10, D = 3000, E = 1 with the +-2 ft / +-10 deg error limiter and low-pass
+# filtered plane orders; 20 ft deeper at t = 0, 15 kn, all tanks empty (the boat is light:
+# asymmetry).
 description: "S8 (thesis Figs III-15..17): 20 ft depth change at 15 kn, drurey1975 LQR (10, 3000, 1) with limiter and LPF (250 s)"
 vessel: submarine
 duration: 250.0
