@@ -1,6 +1,7 @@
-"""The bag writer's files against the rosbag2 MCAP conventions (anchors.md section 5), read with
-the `rosbags` library (the writer uses `mcap`), plus a raw record walk written here for what
-rosbags does not expose (header profile, metadata records, publish times)."""
+"""The bag writer's files against the rosbag2 MCAP conventions (what Jazzy's rosbag2_storage_mcap
+writes and `ros2 bag play` reads), read with the `rosbags` library (the writer uses `mcap`), plus
+a raw record walk written here for what rosbags does not expose (header profile, metadata
+records, publish times)."""
 import os
 import struct
 import zlib

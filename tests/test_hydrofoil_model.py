@@ -34,7 +34,8 @@ def test_registered_and_initial_state(plant):
 
 
 def test_linearisation_reproduces_thesis_coefficients(plant):
-    """Finite differences of the nonlinear plant at trim against section 5.1 (C1..C9, C7 = 0):
+    """Finite differences of the nonlinear plant at trim against the thesis's linearisation
+    (its eqs. 3-9 to 3-24, docs/hydrofoil.md#forces-and-moments; C1..C9, C7 = 0):
     th'' + C1 th' - C2 Z' = C3 dF - C4 dA ;  Z'' + C5 Z' - C6 th' = -C8 dF - C9 dA (ft, deg)."""
     model, env, x = plant
 

@@ -1,6 +1,6 @@
-"""Inspection ROV model (vessel_sim/models/rov.py) against rov.md: drag balance per direction,
-the thrust configuration matrix against the seed's distribution table, passive roll/pitch,
-thruster limits, dead band and lag, current handling, parameter errors."""
+"""Inspection ROV model (vessel_sim/models/rov.py) against docs/rov.md: drag balance per
+direction, the thrust configuration matrix against the seed's distribution table, passive
+roll/pitch, thruster limits, dead band and lag, current handling, parameter errors."""
 import math
 import os
 
@@ -109,7 +109,8 @@ def test_position_and_attitude_rates_are_the_6dof_kinematics():
 
 
 def distribution_table(F, L3, L4, e):
-    """rov.md section 5 rows: thruster shares for a unit demand of each DOF."""
+    """Thruster shares for a unit demand of each DOF (the seed's table,
+    docs/rov.md#layout-and-configuration-matrix)."""
     return {
         0: [F * L4 / (L3 + L4), F * L3 / (L3 + L4), 0.0, 0.0],          # surge F
         3: [F / (L3 + L4), -F / (L3 + L4), 0.0, 0.0],                   # yaw M
@@ -134,7 +135,8 @@ def test_model_and_parameter_file_share_one_configuration():
     model = RovModel(params)
     assert np.array_equal(T, model.configuration)
     assert np.array_equal(fmin, model.thrust_min) and np.array_equal(fmax, model.thrust_max)
-    assert fmax[0] == pytest.approx(100.0) and -fmin[0] < fmax[0]   # less astern (rov.md)
+    # less astern (docs/rov.md#thrust-and-limits)
+    assert fmax[0] == pytest.approx(100.0) and -fmin[0] < fmax[0]
 
 
 def test_positive_thrust_directions_in_frd():

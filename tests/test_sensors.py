@@ -310,7 +310,7 @@ def test_unit_strings_are_converted():
     assert s.topic == 'pressure' and s.frame_id == 'pressure_link' and s.period == 0.1
 
 
-# ---- the ROV's parameter file against rov.md section 1 -------------------------------------------
+# ---- the ROV's parameter file against docs/rov.md#sensors ---------------------------------------
 
 def test_rov_sensor_section_matches_the_seed():
     path = os.path.join(os.path.dirname(__file__), '..', 'ros_ws', 'src', 'vessel_sim', 'params',

@@ -107,8 +107,8 @@ def loop_centres(state):
 
 @pytest.mark.parametrize('wind_from,sign', [(1.5 * math.pi, 1.0), (0.5 * math.pi, -1.0)])
 def test_beam_wind_drifts_the_turning_circle_downwind(model, wind_from, sign):
-    """Section 4.2 case IV (wind on the port beam, from the west) and its mirror: the loop
-    centres move downwind by a good fraction of the loop."""
+    """The report's section 4.2 case IV (wind on the port beam, from the west) and its mirror: the
+    loop centres move downwind by a good fraction of the loop."""
     s = wind_turn(model, wind_from)['/ship/state']
     (n1, e1), (n2, e2) = loop_centres(s)
     assert sign * (e2 - e1) > 50.0

@@ -49,8 +49,9 @@ def true_closed_loop_max_real(C, D, E, zq_term):
 
 @pytest.mark.parametrize('zq_term', ['thesis', 'corrected'])
 def test_reduced_design_is_unstable_on_the_real_boat_with_weak_weights(zq_term):
-    # submarine.md 10.1: the reduced model drives depth by plane lift; only the high pitch
-    # weight (D = 3000) gives a design that is stable on the boat with z_dot = w - U theta.
+    # docs/submarine.md#drurey1975-mode: the reduced model drives depth by plane lift; only the
+    # high pitch weight (D = 3000) gives a design that is stable on the boat with
+    # z_dot = w - U theta.
     assert true_closed_loop_max_real(1.0, 100.0, 1.0, zq_term) > 0.0
     assert true_closed_loop_max_real(10.0, 3000.0, 1.0, zq_term) < -0.05
 

@@ -121,7 +121,7 @@ def test_environment_builds_waves_and_rejects_bad_settings():
 @pytest.mark.parametrize('direction,expected', [(0.0, 3.675), (math.pi, 1.352)])
 def test_encounter_frequency_of_p_w1(direction, expected):
     """A craft at 60 ft/s heading north meets the P-W1 wave (lambda 150 ft) at w + kU in a head
-    sea (waves from north) and |w - kU| in a following sea (hydrofoil.md section 6)."""
+    sea (waves from north) and |w - kU| in a following sea (docs/hydrofoil.md#scenarios)."""
     g, u = 32.2 * 0.3048, 60.0 * 0.3048
     w = make_waves({'type': 'regular', 'height': 0.6096, 'wavelength': 150 * 0.3048,
                     'direction': direction}, seed=0, gravity=g)

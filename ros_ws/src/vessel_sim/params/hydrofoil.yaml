@@ -1,5 +1,5 @@
 # PC(H)-1 High Point, foilborne at 36 kt: Nagara (1974), "The Simulation of Hydrofoil Performance",
-# NPS M.S. thesis; DSL listing L2067-L2213 of the seed OCR (see /work/shared/models/hydrofoil.md).
+# NPS M.S. thesis; DSL listing L2067-L2213 of the seed OCR (docs/hydrofoil.md#source-study).
 # Source units kept as "<number> <unit>" strings (converted to SI at load time). Tags: [R] read in
 # the thesis, [I] inferred (reason given), [S] stand-in (not in the thesis), [P] project choice.
 # Arms are from the CG in body axes: x forward, y starboard, z down.
@@ -18,7 +18,8 @@ model:
   # foil panels: forward (centre) foil C; aft foil = mid section M + outboard panels P and S
   forward_area: "65.4 ft^2"         # [I] ACF = ACFP + ACFS = 2 x 32.7 ft^2: the listing uses ACF
                                     #     without declaring it; 65.4 reproduces every linear
-                                    #     coefficient of the thesis (5.1), 32.7 none of them
+                                    #     coefficient of the thesis (eqs. 3-9 to 3-24), 32.7 none
+                                    #     (docs/hydrofoil.md#choices-where-the-source-is-lost)
   aft_mid_area: "76.0 ft^2"         # [R] AHF/AMF
   aft_outboard_area: "36.8 ft^2"    # [I] APF = 36.8; ASF printed 36.3, taken symmetric
   forward_x: "41.59 ft"             # [R] LXCF = LXCS
@@ -44,7 +45,8 @@ model:
   aft_cd0: 0.02                     # [R] mid and outboard panels
   aft_cd_delta: "0.0028 1/deg"      # [R]
   flap_limit: "5 deg"               # [R] "flap angle was limited at +-5 deg" (L1360), applied to the
-                                    #     deflection used for lift AND drag (listing defect D4 fixed)
+                                    #     deflection used for lift AND drag (the listing's
+                                    #     defect fixed: docs/hydrofoil.md#flaps)
   flap_time_constant: 0.0           # [R] no servo dynamics in the listing (surface = command);
                                     #     > 0 [s] adds a first-order servo with a rate limit [P]
   flap_rate_limit: "60 deg/s"       # [P] used only when flap_time_constant > 0
@@ -58,7 +60,7 @@ model:
                                     #     struts at trim (4.0 and 5.64 ft wetted): 14.29 ft^3 /
                                     #     (4.25 ft x 223.5 ft^2); Hoerner-like section + spray drag
 
-# Sensors (hydrofoil.md section 8). The thesis treats the height sensor as ideal and names the
+# Sensors (docs/hydrofoil.md#sensors). The thesis treats the height sensor as ideal and names the
 # 2nd-order form wn^2/(s^2 + 2 zeta wn s + wn^2) of the rate gyros and accelerometers without
 # numbers [U]; the values below are project choices [P]: well above the craft's modes
 # (<= 7 rad/s) and the control bandwidth, as for the miniature rate gyros and servo

@@ -4,8 +4,9 @@
 
 model:
   mass_in_air: "80 kg"                # [read] weight in air 80 kg (gives W = m g)
-  # Identified inertias including added mass. [CHOICE] rov.md: 105 kg fits a surviving sway
-  # identification row [RECON]; the others are lost in the OCR.
+  # Identified inertias including added mass. [CHOICE]
+  # (docs/rov.md#choices-where-the-source-is-lost): 105 kg fits a surviving sway identification
+  # row [RECON]; the others are lost in the OCR.
   inertia_surge: "105 kg"
   inertia_sway: "130 kg"
   inertia_heave: "140 kg"
@@ -17,8 +18,9 @@ model:
 
   # Direction-dependent drag, linear b [N s/m | N m s/rad] and quadratic c [N s^2/m^2 |
   # N m s^2/rad^2], on the velocity relative to the water. Values [read]; which pair belongs to
-  # which direction is [RECON] (rov.md section 3). The seed's "one side"/"other side" (sway) and
-  # "one way"/"other way" (yaw) rows are assigned to starboard/port in table order [CHOICE].
+  # which direction is [RECON] (docs/rov.md#choices-where-the-source-is-lost). The seed's
+  # "one side"/"other side" (sway) and "one way"/"other way" (yaw) rows are assigned to
+  # starboard/port in table order [CHOICE].
   drag_surge_forward_linear: 4.26       # u > 0
   drag_surge_forward_quadratic: 46.07
   drag_surge_backward_linear: 9.55      # u < 0
@@ -36,14 +38,15 @@ model:
   drag_yaw_port_linear: 0.76            # r < 0
   drag_yaw_port_quadratic: 11.15
 
-  # Constant disturbance terms n_i of rov.md section 3 (tether and similar) [CHOICE] none; the
-  # current is modelled explicitly through the relative velocity.
+  # Constant disturbance terms n_i of docs/rov.md#per-axis-dynamics (tether and similar)
+  # [CHOICE] none; the current is modelled explicitly through the relative velocity.
   disturbance_surge: "0 N"
   disturbance_sway: "0 N"
   disturbance_heave: "0 N"
   disturbance_yaw: "0 N m"
 
-  # Roll/pitch: passively stable, buoyancy above gravity (rov.md section 2) [CHOICE values].
+  # Roll/pitch: passively stable, buoyancy above gravity (docs/rov.md#roll-and-pitch)
+  # [CHOICE values].
   net_buoyancy: "4.9 N"               # B - W: 0.5 kgf positive, so a dead vehicle surfaces slowly
   buoyancy_centre_height: "0.05 m"    # BG: righting moment B*BG = 39 N m/rad, roll period ~2.8 s
   # Linear parts give a damping ratio of about 0.2; quadratic parts of the order of the
@@ -56,15 +59,17 @@ model:
   # 0.3 m/s cross current then heels the vehicle by about 3 deg.
   drag_centre_height: "0.05 m"
 
-  # Thruster layout (rov.md section 5; signs in vessel_sim/models/thruster_geometry.py).
-  # [CHOICE] rov.md: L3 = L4 = 0.30 m, e = 45 deg. Note: the seed's voltage table (section 4) has
-  # heave/surge = 0.866 (would mean e = 60 deg) and yaw/surge = 0.185 m (L3 + L4 = 0.37 m), but
-  # sway/surge = 0.25 contradicts e = 60 deg (cos 60 = 0.5), so the table does not fix the
-  # geometry and the rov.md choice is kept.
+  # Thruster layout (docs/rov.md#layout-and-configuration-matrix; signs in
+  # vessel_sim/models/thruster_geometry.py). [CHOICE]
+  # (docs/rov.md#choices-where-the-source-is-lost): L3 = L4 = 0.30 m, e = 45 deg. Note: the
+  # seed's voltage table has heave/surge = 0.866 (would mean e = 60 deg) and yaw/surge = 0.185 m
+  # (L3 + L4 = 0.37 m), but sway/surge = 0.25 contradicts e = 60 deg (cos 60 = 0.5), so the
+  # table does not fix the geometry and the choice is kept.
   arm_port: "0.30 m"                  # L3, F1 thrust line to port of the centre line
   arm_starboard: "0.30 m"             # L4, F2 thrust line to starboard
   inclination: "45 deg"               # e, F3/F4 axes from the horizontal, transverse plane
-  # [CHOICE] rov.md: about 100 N ahead from the 1 hp rating; astern 70 % (reverse_thrust_ratio).
+  # [CHOICE] (docs/rov.md#thrust-and-limits): about 100 N ahead from the 1 hp rating; astern
+  # 70 % (reverse_thrust_ratio).
   # Momentum theory with D = 0.15 m needs 166 W ideal shaft power for 100 N; with a figure of
   # merit ~0.5 and drive losses that is consistent with a 1 hp (746 W) motor.
   thrust_forward_max: "100 N"
@@ -77,10 +82,11 @@ model:
   induced_velocity_coefficient: 0.08  # k2 [CHOICE]: 100 N at 138 rad/s (1320 rpm) at bollard
   advance_coefficient: 0.3            # k1 [CHOICE]: thrust falls to zero at J = u/(n D) ~ 1.26
   reverse_thrust_ratio: 0.7           # [CHOICE] astern / ahead thrust at equal shaft speed
-  # Motor W' = k_v V - k_q W|W| (rov.md section 4). [CHOICE] k_v/k_q puts the steady thrust at
-  # 3.0 V at 34.4 N per thruster (seed's table: 68.67 N surge from two thrusters). The seed's
-  # equation makes steady thrust proportional to V, while its table rises like V^2.5, so the
-  # low-voltage rows are not reproduced (1.0 V: 11.5 N per thruster against 1.96 N).
+  # Motor W' = k_v V - k_q W|W| (docs/rov.md#shaft-dynamics-and-speed-loop). [CHOICE] k_v/k_q
+  # puts the steady thrust at 3.0 V at 34.4 N per thruster (seed's table: 68.67 N surge from two
+  # thrusters). The seed's equation makes steady thrust proportional to V, while its table rises
+  # like V^2.5, so the low-voltage rows are not reproduced (1.0 V: 11.5 N per thruster against
+  # 1.96 N).
   motor_kv: 33.0                      # rad/s^2 per V
   motor_kq: 0.015                     # 1/rad: open-loop time constant 1/(2 k_q W) = 0.24 s at 100 N
   # Local speed loop (thrust demand -> voltage): small-signal time constant
@@ -109,7 +115,7 @@ model:
   tether_surface_north: "-129.9 m"
   tether_surface_east: "0 m"
 
-# Sensors (rov.md section 1; noise model in vessel_sim/sensors/noise.py). The seed's accuracies
+# Sensors (docs/rov.md#sensors; noise model in vessel_sim/sensors/noise.py). The seed's accuracies
 # "+-X" are read as 2-sigma white-noise bounds (sigma = X / 2), bias terms off unless stated
 # [CHOICE]. Mounting positions are not in the seed [CHOICE]; sensor axes are the body axes.
 sensors:
@@ -120,7 +126,8 @@ sensors:
     rate: 100.0
     position: [0.0, 0.0, 0.0]
     # [CHOICE] the seed names no rate gyro or accelerometer: the MEMS-grade defaults of UUV
-    # Simulator's IMU plugin (urdf/imu_snippets.xacro, anchors.md section 3.2), Kalibr units:
+    # Simulator's IMU plugin (its urdf/imu_snippets.xacro;
+    # docs/rov.md#imu-inclinometer-and-compass), Kalibr units:
     # density [unit*sqrt(s)], bias_walk [unit/sqrt(s)], Gauss-Markov bias_tau [s], turn-on bias.
     gyro: {density: 3.394e-4, bias_walk: 3.8785e-5, bias_tau: 1000.0, turn_on_bias: 0.0087}
     accelerometer: {density: 0.004, bias_walk: 0.006, bias_tau: 300.0, turn_on_bias: 0.196}
@@ -155,7 +162,8 @@ sensors:
       precision_floor: 0.001    # [CHOICE] 0.1 cm/s at rest: sigma = 0.001 + 0.002 |v|
       scale_error: 0.002        # [read] accuracy +-0.4 %, read as 2 sigma
       quantum: 0.001            # [CHOICE] 1 mm/s output resolution
-    # [CHOICE] ds_sim's beam range sigma 0.1 m (anchors.md 3.3) averaged over four beams.
+    # [CHOICE] ds_sim's DVL beam range sigma 0.1 m averaged over four beams
+    # (docs/rov.md#dvl-and-altitude).
     altitude: {sigma: 0.05, quantum: 0.01}
     field_of_view: "60 deg"     # four beams 30 deg off vertical (Janus)
   range:

@@ -1,11 +1,14 @@
 # Submarine of Drurey (1975), "Automatic Control of Submarine Depth, Pitch and Trim", NPS MSEE thesis.
-# Equations: Gertler & Hagen (1967) NSRDC 2510 as in the thesis appendix (submarine.md section 3).
+# Equations: Gertler & Hagen (1967) NSRDC 2510 as in the thesis appendix
+# (docs/submarine.md#equations-of-motion).
 #
-# PROVENANCE. The thesis's hull particulars and all coefficients are lost (submarine.md 0, 4.2). This
-# file uses the substitute (a) of submarine.md 10.2: the NPS AUV II set of Healey & Lienard (1993),
-# "Multivariable sliding mode control for autonomous diving and steering of unmanned underwater
-# vehicles", IEEE J. Oceanic Eng. 18(3):327-339, with values as listed in Fossen's MSS toolbox
-# `npsauv.m` (L = 5.3 m, m = 5443 kg, W = B = 53.4 kN, zG = 0.061 m, Iy = Iz = 13587 kg m^2).
+# PROVENANCE. The thesis's hull particulars and all coefficients are lost
+# (docs/submarine.md#source-study). This file uses the substitute of
+# docs/submarine.md#substitute-hull-and-coefficients: the NPS AUV II set of Healey & Lienard
+# (1993), "Multivariable sliding mode control for autonomous diving and steering of unmanned
+# underwater vehicles", IEEE J. Oceanic Eng. 18(3):327-339, with values as listed in Fossen's MSS
+# toolbox `npsauv.m` (L = 5.3 m, m = 5443 kg, W = B = 53.4 kN, zG = 0.061 m, Iy = Iz = 13587 kg
+# m^2).
 # Primed coefficients are scale-free (deeply submerged, no free surface), so the set is scaled to a
 # full-size boat by choosing the length only: l = 150 ft gives, with the set's m' = 0.0713, a
 # submerged displacement of 7.7e6 lb = 3,460 long tons (the size class of 1960s US attack
@@ -25,19 +28,22 @@ model:
   Iz_prime: 6.3395e-3            # [HL93-derived] 13587 / (0.5 * 1025 * 5.3^5)    thesis L3251)
   zB_prime: -0.011509            # [HL93-derived] CB above CG: -zG/L = -0.061/5.3 (BG = 1.73 ft)
   # Variable ballast: auxiliary tank at the CG [thesis L609-610]; trim tank positions are lost
-  # (Fig II-6), +-0.4 l is within the suggested +-0.35-0.45 l of submarine.md 10.2 [choice].
+  # (Fig II-6), +-0.4 l is within the usual +-0.35-0.45 l
+  # (docs/submarine.md#hull-scaling-and-actuators) [choice].
   tank_x_prime: [0.0, 0.4, -0.4]  # auxiliary, forward trim, after trim (x/l, + forward)
   pump_rate: 3860 lb/min          # the only pump rate the thesis quotes (L639, "pump from Program #2")
-  # Surfaces: limits/rates are lost. +-25 deg and 5 deg/s are the modern defaults of submarine.md
-  # 10.2 [choice] (the thesis's overshoot manoeuvre needs +-20 deg); the 0.1 s first-order lag is
-  # the actuator time constant of MSS npsauv.m [HL93 implementation].
+  # Surfaces: limits/rates are lost. +-25 deg and 5 deg/s are modern defaults
+  # (docs/submarine.md#hull-scaling-and-actuators) [choice] (the thesis's overshoot manoeuvre
+  # needs +-20 deg); the 0.1 s first-order lag is the actuator time constant of MSS npsauv.m
+  # [HL93 implementation].
   stern_planes: {limit: 25 deg, rate: 5 deg/s, time_constant: 0.1 s}
   fairwater_planes: {limit: 25 deg, rate: 5 deg/s, time_constant: 0.1 s}
   rudder: {limit: 25 deg, rate: 5 deg/s, time_constant: 0.1 s}
-  # Propulsion (section 3.9): the four (a, b, c, d) sets and k1..k3 are lost. The NPS set's
-  # propulsion is X = h l^2 u^2 Cd0 (eta|eta| - 1) with Cd0 = 0.00385 [HL93], i.e. X'uu = -Cd0 and
-  # a thrust h l^2 Cd0 u_c^2 in every regime (a1 = a2 = 0, a3 = Cd0); equal sets make the breakpoints
-  # immaterial. Plane drag and the w, q terms then leave u slightly below u_c, as the thesis says.
+  # Propulsion (docs/submarine.md#propulsion): the four (a, b, c, d) sets and k1..k3 are lost.
+  # The NPS set's propulsion is X = h l^2 u^2 Cd0 (eta|eta| - 1) with Cd0 = 0.00385 [HL93], i.e.
+  # X'uu = -Cd0 and a thrust h l^2 Cd0 u_c^2 in every regime (a1 = a2 = 0, a3 = Cd0); equal sets
+  # make the breakpoints immaterial. Plane drag and the w, q terms then leave u slightly below
+  # u_c, as the thesis says.
   propulsion:
     breakpoints: [0.5, 1.0, 2.0]
     sets: [[0.0, 0.0, 0.00385], [0.0, 0.0, 0.00385], [0.0, 0.0, 0.00385], [0.0, 0.0, 0.00385]]
@@ -85,7 +91,7 @@ model:
     Zrp: 6.7e-3         # [HL93] Zpr
     Zwdot: -2.4e-1      # [HL93]
     Zvr: 4.5e-2         # [HL93]
-    Zvp: -4.8e-2        # [HL93] (Delta Z'vp lumped in, submarine.md 3.11 Note 1)
+    Zvp: -4.8e-2        # [HL93] (Delta Z'vp lumped in, docs/submarine.md#hydrodynamic-force-terms)
     Zq: -1.4e-1         # [HL93]
     Z|q|ds: 0.0         # [absent]
     Zw|q|: 0.0          # [absent]
@@ -125,7 +131,7 @@ model:
     # ---- M (pitch) ----
     Mqdot: -1.7e-2      # [HL93]
     Mrr: 2.9e-3         # [HL93]
-    Mrp: 5.0e-3         # [HL93] Mpr (Delta M'rp lumped in, submarine.md 3.11 Note 1)
+    Mrp: 5.0e-3         # [HL93] Mpr (Delta M'rp lumped in)
     Mq: -6.8e-2         # [HL93] Muq
     M|q|ds: 0.0         # [absent]
     M|w|q: 0.0          # [absent]
@@ -163,16 +169,16 @@ model:
     Nv_eta: 0.0         # [absent]
     Nv|v|_eta: 0.0      # [absent]
     Nwv: -2.7e-2        # [HL93] Nvw
-  # Not carried (submarine.md 3.13): vortex-shedding (F'y)VS, (F'z)VS (form lost; only near
-  # alpha = -90 deg), the u/U large-angle factors (u/U ~ 1 here), and the terms the thesis's
-  # equations lack (X'q ds, Y'vq, K'pq, ...) even where the NPS set has them.
+  # Not carried (docs/submarine.md#hydrodynamic-force-terms): vortex-shedding (F'y)VS, (F'z)VS
+  # (form lost; only near alpha = -90 deg), the u/U large-angle factors (u/U ~ 1 here), and the
+  # terms the thesis's equations lack (X'q ds, Y'vq, K'pq, ...) even where the NPS set has them.
 
 initial:
   down: 500 ft                   # the thesis measures depth from the start point; 500 ft keeps
   u: 25.33 ft/s                  #   the boat clear of the surface for the 240 ft free rise runs
 
-# Sensors (submarine.md section 9): the thesis describes no sensor noise or dynamics; its laws use
-# depth, pitch, heave velocity (or depth rate), pitch rate, speed, plane angles and tank levels.
+# Sensors (docs/submarine.md#sensors): the thesis describes no sensor noise or dynamics; its laws
+# use depth, pitch, heave velocity (or depth rate), pitch rate, speed, plane angles and tank levels.
 # The figures below are [choice]s of a modern fit, small enough that the trim controller's
 # 0.02-0.08 ft/s and 0.0008 rad/s dead zones stay meaningful. Plane angles and tank contents are
 # the `actuators` topic (plane-angle indicators and tank-level gauges, exact).

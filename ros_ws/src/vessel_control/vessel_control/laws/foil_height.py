@@ -7,7 +7,8 @@ accelerometers.) Outputs: the four flap angles [rad], positive = trailing edge d
 more lift on that panel (vessel_msgs/FoilFlaps), limited to +-flap_limit.
 
 Modes
-- `nagara1974`: the thesis's law exactly (listing L2123-L2128; hydrofoil.md 3.11, 5.4, 5.5):
+- `nagara1974`: the thesis's law exactly (listing L2123-L2128;
+  docs/hydrofoil.md#nagara1974-mode):
   delta_F = K1 (h_ref - h_S), K1 = 5 deg/ft, h_S the sensor height;
   delta_A = K2 (theta_ref - theta), K2 = -98 deg/rad;
   delta_S = K3 (1 + 0.667 s)/(1 + 0.0667 s) (phi_ref - phi), K3 = -82 deg/rad; delta_P = -delta_S.
@@ -46,7 +47,8 @@ K_AFT_ONLY = -47.0 * DEG / FT      # -47 deg/ft, aft-foil-only height loop (chap
 LEAD_T1, LEAD_T2 = 0.667, 0.0667   # LEDLAG(0, 0.667, 0.0667): zero -1.5, pole -15 [s]
 SENSOR_ARM = 68.0 * FT       # LXH, height sensor forward of the CG
 
-# `platform` mode defaults [P], chosen on the thesis's linear model (hydrofoil.md 5.2):
+# `platform` mode defaults [P], chosen on the thesis's linear model
+# (docs/hydrofoil.md#platform-mode):
 PLATFORM_DEFAULTS = {
     'crossover': 0.5,                 # [rad/s] height filter: below the P-W2 encounter band
     'height_integral': 0.4 * K1,      # [rad/(m s)] integral height action

@@ -1,8 +1,9 @@
 """Depth rate and body heave velocity from the emulated sensors (no ROS).
 
-The submarine measures no heave velocity (submarine.md section 9). A second-order complementary
-filter blends the pressure depth (low frequencies) with the vertical acceleration from the
-accelerometer and attitude (high frequencies), so the rate estimate has no filter lag:
+The submarine measures no heave velocity (docs/submarine.md#heave-velocity-estimate). A
+second-order complementary filter blends the pressure depth (low frequencies) with the vertical
+acceleration from the accelerometer and attitude (high frequencies), so the rate estimate has no
+filter lag:
     z_hat' = v_hat + 2 zeta wn (z - z_hat),   v_hat' = a_down + wn^2 (z - z_hat)
 with a_down = (R f)_z + g, f the specific force in body axes. A constant accelerometer bias b
 (earth-down component) biases the rate estimate by +2 zeta b / wn. The body heave velocity

@@ -1,5 +1,5 @@
-"""The linear heave/pitch design model of Drurey (1975), section 5 of submarine.md, built from the
-plant's own parameter set (the `model:` section of params/submarine.yaml, SI after loading).
+"""The linear heave/pitch design model of Drurey (1975), docs/submarine.md#design-model, built from
+the plant's own parameter set (the `model:` section of params/submarine.yaml, SI after loading).
 
 State x = [z, w, theta, q] (depth + down [m], body heave velocity [m/s], pitch [rad], pitch rate
 [rad/s]); input u = [ds, db] (stern, fairwater planes [rad], trailing edge down positive). The

@@ -1,4 +1,5 @@
-"""LQR depth and pitch autopilot of Drurey (1975), submarine.md sections 5 and 10.1. No ROS.
+"""LQR depth and pitch autopilot of Drurey (1975), docs/submarine.md#depth-and-pitch-autopilot.
+No ROS.
 
 Two modes, both designed on the heave/pitch model built from the plant's parameters
 (`heave_pitch_model`):

@@ -3,7 +3,7 @@ history and autopilot gain design (pole placement, Fossen 2011 section 15.2). No
 
 Signs: delta is the actual rudder angle in the ROS convention (positive turns the bow to
 starboard), so K > 0; r positive to starboard. Nomoto constants scale with speed as K = K' U/L,
-T = T' L/U (container_ship.md 7.5), so one (K', T') pair covers the speed range.
+T = T' L/U (docs/ship.md#nomoto-identification), so one (K', T') pair covers the speed range.
 """
 from dataclasses import dataclass
 

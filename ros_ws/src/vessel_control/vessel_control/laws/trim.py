@@ -1,4 +1,5 @@
-"""Automatic trim by model comparison, Drurey (1975) section IV (submarine.md section 6). No ROS.
+"""Automatic trim by model comparison, Drurey (1975) section IV
+(docs/submarine.md#automatic-trim). No ROS.
 
 A linear heave/pitch reference model, in trim by construction, is driven by the ACTUAL plane
 angles. While the boat needs a steady plane angle to hold depth and pitch, the model accelerates and

@@ -1,5 +1,5 @@
 """A participant's side of the barrier: it buffers its input messages and says when a tick may be
-computed and with which messages (docs/lockstep.md, "When a participant computes").
+computed and with which messages (docs/lockstep.md#when-a-participant-computes).
 
 A tick t (a multiple of the participant's period, announced by the coordinator, at or after the
 tick it was admitted at) is computed once, for every input topic, it holds at least as many

@@ -1,7 +1,7 @@
-"""Open-frame harbour inspection ROV (rov.md): four per-axis identified DOF, passive roll/pitch,
-four thrusters with shaft dynamics. No ROS imports.
+"""Open-frame harbour inspection ROV (docs/rov.md): four per-axis identified DOF, passive
+roll/pitch, four thrusters with shaft dynamics. No ROS imports.
 
-Dynamics (rov.md section 3), for each controlled axis i in surge, sway, heave, yaw:
+Dynamics (docs/rov.md#per-axis-dynamics), for each controlled axis i in surge, sway, heave, yaw:
 
     m_i a_i = -b_i(s) x_i - c_i(s) x_i|x_i| + F_i + n_i
 
@@ -24,7 +24,7 @@ drag acts at a centre of pressure `drag_centre_height` above the CG, so the curr
 vehicle's motion tilt it slightly (something for the inclinometer to measure). Weight and
 buoyancy also give the usual tilt-dependent force components (Fossen's g(eta)).
 
-Thrusters (rov.md section 4), state = shaft speed Omega_j [rad/s]:
+Thrusters (docs/rov.md#thrusters), state = shaft speed Omega_j [rad/s]:
 - the demand on `cmd/thrusters` is thrust [N]; a dead band zeroes |demand| < `thrust_dead_band`,
   the demand is limited to [-thrust_reverse_max, thrust_forward_max] (flagged as saturated);
 - a local speed loop turns it into a drive voltage: Omega_d = sign(T) sqrt(|T| / K_T) (bollard

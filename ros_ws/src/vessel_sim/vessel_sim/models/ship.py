@@ -113,7 +113,8 @@ class ShipModel(VesselModel):
             steam_tau=self.steam_tau, steam_rate=self.steam_rate, windage=tuple(self.windage)))
 
     def _hull_params(self, m_prime, mu_prime):
-        """A coefficients as printed; B and C from the x10^3 table (report section 3.5)."""
+        """A coefficients as printed; B and C from the x10^3 table (the report's section 3.2,
+        docs/ship.md#normalisation)."""
         s = self.param('table_scale', 0.0, low_open=True)
         tb = {k: self.param(k) * s for k in (
             'm_minus_B1', 'B2', 'B3', 'B4', 'B5_minus_m', 'B6', 'B7', 'B8',
@@ -265,7 +266,7 @@ def resistance(params, ur):
 
 @njit
 def hull_forces(params, ur, vr, r):
-    """Hull X, Y, N (report section 3.5, docs/ship.md#hull-forces): the resistance, the other
+    """Hull X, Y, N (report eq. 6, docs/ship.md#hull-forces): the resistance, the other
     A terms in surge, the B and C terms in sway and yaw with the 1/u guard u_min."""
     P = ShipParams(*params)
     q, L = P.q, P.L

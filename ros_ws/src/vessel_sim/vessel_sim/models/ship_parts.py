@@ -1,10 +1,11 @@
 """Rudder section curves, steering gear, steam turbine and windage of the container ship.
 
-Source: docs/ship.md sections 3.7, 3.8, 3.10, 3.11 (TNO "Abel Tasman" report). The
-rudder curves and wind coefficients of the report are lost; the stand-ins here are named and
-sourced in params/ship.yaml. Angles in rad, the report's rudder sign (positive to port). The
-parameter sets are named tuples (the compiled equations take them as plain tuples); the
-functions are compiled (models/jit.py). No ROS imports.
+Source: the TNO "Abel Tasman" report (docs/ship.md#rudder, docs/ship.md#steering-gear,
+docs/ship.md#steam-turbine-and-shaft, docs/ship.md#wind). The rudder curves and wind
+coefficients of the report are lost; the stand-ins here are named and sourced in
+params/ship.yaml. Angles in rad, the report's rudder sign (positive to port). The parameter sets
+are named tuples (the compiled equations take them as plain tuples); the functions are compiled
+(models/jit.py). No ROS imports.
 """
 import math
 from collections import namedtuple

@@ -7,10 +7,10 @@ form a constant 6x6 matrix, solved for by LU (LAPACK gesv, replacing the thesis'
 everything else is on the right-hand side. Coefficients, provenance: params/submarine.yaml.
 The equations are compiled (models/jit.py).
 
-Variable ballast (section 3.8): three tanks on the body x-axis (auxiliary at the CG, forward and
-after trim) whose water acts only as weight at the tank position; m and I stay constant. One
-fixed-rate pump with the four BallastCommand line-ups; negative contents are allowed (as in the
-thesis).
+Variable ballast (docs/submarine.md#variable-ballast): three tanks on the body x-axis (auxiliary
+at the CG, forward and after trim) whose water acts only as weight at the tank position; m and I
+stay constant. One fixed-rate pump with the four BallastCommand line-ups; negative contents are
+allowed (as in the thesis).
 
 Extra states: the three surface angles in the ROS sign convention of ControlSurfaces.msg, then the
 tank water masses [kg]. `_internal_surfaces` is the one place where the ROS convention becomes
@@ -26,7 +26,8 @@ from .base import GRAVITY, CommandField, ParameterError, VesselModel, first_orde
     kinematics, rotation_ned_from_body
 from .jit import njit
 
-# Primed coefficients of the appendix equations (submarine.md section 3.7), by equation.
+# Primed coefficients of the appendix equations, by equation
+# (docs/submarine.md#hydrodynamic-coefficients).
 # '|x|' is an absolute value, 'd' a control surface (ds stern, db fairwater, dr rudder),
 # '_eta' a term multiplied by (eta - 1), '*' the zero-angle asymmetry force/moment.
 COEFFICIENTS = (
@@ -127,7 +128,8 @@ class SubmarineModel(VesselModel):
         unknown = sorted(set(table) - set(COEFFICIENTS))
         if unknown:
             raise ParameterError('coefficients.' + unknown[0], table[unknown[0]],
-                                 'one of the appendix coefficients (submarine.md 3.7)')
+                                 'one of the appendix coefficients'
+                                 ' (docs/submarine.md#hydrodynamic-coefficients)')
         out = {}
         for name in COEFFICIENTS:
             value = table.get(name)

@@ -1,4 +1,5 @@
-"""Thruster layout of the inspection ROV (rov.md section 5) as a thrust configuration matrix.
+"""Thruster layout of the inspection ROV (docs/rov.md#layout-and-configuration-matrix) as a thrust
+configuration matrix.
 
 Shared by the plant model and the thrust allocator (which must not import the model itself),
 so the geometry -> matrix mapping exists once. No ROS imports.

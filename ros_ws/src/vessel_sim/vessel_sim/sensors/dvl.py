@@ -13,13 +13,15 @@ Keys:
     velocity: {...}         noise keys of noise.py, or a speed-dependent precision:
         precision [m/s] at precision_speed [m/s] (default 1), precision_floor [m/s] (default 0):
         sigma(|v|) = floor + (precision - floor) * |v| / precision_speed. Doppler precision is a
-        one-sigma single-ping figure in DVL data sheets and grows with speed (Stonefish uses
-        sigma = p |v| + sigma0, anchors.md 3.3).
+        one-sigma single-ping figure in DVL data sheets and grows with speed (the Stonefish
+        simulator's DVL uses sigma = p |v| + sigma0; this project's reading:
+        docs/rov.md#dvl-and-altitude).
     altitude: {...}         noise keys for the altitude output
     altitude_topic          publish the altitude as a Range on this topic (absent: not published)
     field_of_view [rad]     of that Range (default 60 deg: four beams 30 deg off vertical)
-INTERPRETATION (rov.md): "precision 0.3 cm/s at V = 1.0 m/s" -> precision 0.003 at 1 m/s;
-"accuracy +-0.4 %" -> scale_error 0.002 per axis (the 2-sigma reading of the accuracy rule).
+INTERPRETATION (docs/rov.md#dvl-and-altitude): "precision 0.3 cm/s at V = 1.0 m/s" -> precision
+0.003 at 1 m/s; "accuracy +-0.4 %" -> scale_error 0.002 per axis (the 2-sigma reading of the
+accuracy rule).
 """
 import math
 

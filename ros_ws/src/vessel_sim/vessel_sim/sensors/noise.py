@@ -10,7 +10,8 @@
   Gauss-Markov process with correlation time `bias_tau` driven by white noise of density
   `bias_walk` [unit/sqrt(s)]; without `bias_tau` it is a pure random walk, Var growing as
   bias_walk^2 * t. Propagated with the exact discrete covariance (Maybeck; Gazebo's
-  GaussianNoiseModel and UUV Simulator's IMU plugin use the same formula, anchors.md 3.1-3.2).
+  GaussianNoiseModel and UUV Simulator's IMU plugin use the same formula,
+  docs/frames-and-units.md#sensor-noise-model).
 - `n`: white noise, per-sample sigma, either given directly (`sigma`, Gazebo `stddev`), as a
   continuous Kalibr noise density (`density` [unit*sqrt(s)], sigma = density / sqrt(period), using
   the sensor's own sample period, i.e. its anti-alias bandwidth), or as `accuracy`.

@@ -4,10 +4,10 @@ Keys: full_scale [Pa] (e.g. "300 psi"; the output saturates at [0, full_scale]),
 accuracy (a fraction of full scale, read as a 2-sigma white-noise bound: sigma =
 accuracy * full_scale / 2) or sigma [Pa]; plus the noise keys of noise.py (quantum, turn_on_bias,
 bias_walk, bias_tau, scale_error) at the same level.
-INTERPRETATION: "+-0.5 % accuracy, 300 psi" (rov.md) is taken as absolute full scale (psia),
-sigma = 0.0025 * 2.068 MPa = 5.17 kPa (about 0.51 m of seawater); bias off by default. The value is
-env.pressure(depth of the sensor point) = atmosphere + rho g depth (sensor_msgs/FluidPressure is
-absolute, DESIGN.md section 3).
+INTERPRETATION: "+-0.5 % accuracy, 300 psi" (docs/rov.md#pressure-sensor) is taken as absolute
+full scale (psia), sigma = 0.0025 * 2.068 MPa = 5.17 kPa (about 0.51 m of seawater); bias off by
+default. The value is env.pressure(depth of the sensor point) = atmosphere + rho g depth
+(sensor_msgs/FluidPressure is absolute, docs/frames-and-units.md#pressure).
 """
 import math
 

@@ -9,7 +9,7 @@ radiation (ultrasound | infrared), and the noise keys of noise.py at the same le
     height:   vertical height of the sensor point above the LOCAL water surface below it,
               -down - eta(t, north, east) with env.waves.elevation (eta positive up; calm
               water eta = 0): the hydrofoil study's H_HS "height of height sensor above
-              instantaneous water surface" (hydrofoil.md section 8).
+              instantaneous water surface" (docs/hydrofoil.md#sensors).
 The range is taken along the acoustic axis (narrow beam); field_of_view is reported, not used in
 the geometry. Detection uses the true distance: closer than min_range reads -inf, farther than
 max_range (or nothing) +inf (REP-117); a detected range is clipped to [min_range, max_range].
