@@ -1,7 +1,7 @@
 """The robot description without ROS (vessel_sim/description): the frame tree and transforms the
 plant broadcasts, the URDF generated from the same links, the frame prefix of a world of
-several vessels, and the names a user may choose (docs/frames-and-units.md#tf-and-the-robot-
-description)."""
+several vessels, and the names a user may choose
+(docs/frames-and-units.md#tf-and-the-robot-description)."""
 import math
 import xml.etree.ElementTree as ET
 

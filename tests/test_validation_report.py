@@ -118,7 +118,7 @@ def test_statement_files_load_and_every_lost_row_has_no_expected_value():
 
 def test_a_bad_row_is_named():
     row = {'id': 'x.y', 'statement': 's', 'reason': 'r',
-           'source': {'docs': 'docs/ship.md#a', 'section': 'b'},
+           'source': {'docs': 'docs/ship.md#rudder', 'section': 'b'},
            'measure': {'key': 'k', 'unit': 'm'}, 'expected': '3 m', 'tolerance': {'rel': -1}}
     with pytest.raises(ParameterError, match='tolerance.rel'):
         check_row(row, 'ship.yaml row 1')
