@@ -104,7 +104,8 @@ class ShipModel(VesselModel):
             L=self.L, q=self.q, mass=self.mass, A=tuple(self.A), Bc=tuple(self.Bc),
             Cc=tuple(self.Cc), M_inv=self.M_inv,
             u_min=self.u_min, astern_form_area=self.astern_form_area,
-            wetted_surface=self.wetted_surface, nu_water=self.nu_water, rho=self.rho, D=self.D, w=self.w, t_ded=self.t_ded,
+            wetted_surface=self.wetted_surface, nu_water=self.nu_water, rho=self.rho, D=self.D,
+            w=self.w, t_ded=self.t_ded,
             propeller=self.prop.terms, S_R=self.S_R, l_R=self.l_R, section=tuple(self.section),
             band=self.band, valve_lag=self.valve_lag, valve_rate=self.valve_rate,
             rudder_rate=self.rudder_rate, delta_max=self.delta_max, ahead=self.ahead,
@@ -112,7 +113,8 @@ class ShipModel(VesselModel):
             steam_tau=self.steam_tau, steam_rate=self.steam_rate, windage=tuple(self.windage)))
 
     def _hull_params(self, m_prime, mu_prime):
-        """A coefficients as printed; B and C from the x10^3 table (report section 3.5)."""
+        """A coefficients as printed; B and C from the x10^3 table (the report's section 3.2,
+        docs/ship.md#normalisation)."""
         s = self.param('table_scale', 0.0, low_open=True)
         tb = {k: self.param(k) * s for k in (
             'm_minus_B1', 'B2', 'B3', 'B4', 'B5_minus_m', 'B6', 'B7', 'B8',
@@ -264,7 +266,7 @@ def resistance(params, ur):
 
 @njit
 def hull_forces(params, ur, vr, r):
-    """Hull X, Y, N (report section 3.5, docs/ship.md#hull-forces): the resistance, the other
+    """Hull X, Y, N (report eq. 6, docs/ship.md#hull-forces): the resistance, the other
     A terms in surge, the B and C terms in sway and yaw with the 1/u guard u_min."""
     P = ShipParams(*params)
     q, L = P.q, P.L
