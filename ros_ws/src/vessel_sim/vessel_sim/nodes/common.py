@@ -147,6 +147,10 @@ def ros_init(**kwargs):
     rclpy.init(**kwargs)
 
 
+def _interrupted(signum, frame):
+    """Python's part of a SIGINT: nothing (rclpy's part stops the node)."""
+
+
 def run(factory, args=None, spin=None, errors=None, prog=None):
     """Create a node with `factory()`, spin it (or `spin(node)`), close and destroy it; returns
     the exit code. A ParameterError, or an error of a class in `errors` ({class: exit code}),
@@ -162,6 +166,11 @@ def run(factory, args=None, spin=None, errors=None, prog=None):
         print(f'{prog}: {err}', file=sys.stderr)
         code = next(c for cls, c in errors.items() if isinstance(err, cls))
 
+    # SIGINT: rclpy's handler shuts the context down and the spin loops end; Python's own, which
+    # rclpy's calls next, must not raise KeyboardInterrupt. Raised inside a callback that the
+    # EventsExecutor runs from C++, it ends in std::terminate, and the recorder loses the chunk
+    # it has not yet written. Set before rclpy.init, which keeps it as the handler to chain to.
+    signal.signal(signal.SIGINT, _interrupted)
     ros_init(args=args)
     node = None
     try:
@@ -173,11 +182,10 @@ def run(factory, args=None, spin=None, errors=None, prog=None):
         except Exception:
             if not stopped_by_signal():
                 raise
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+    except rclpy.executors.ExternalShutdownException:
         pass
     finally:
-        # rclpy's handler and Python's both act on one SIGINT: a second interrupt must not cut
-        # the cleanup (the recorder's bag) short
+        # no second interrupt during the cleanup (the recorder's bag)
         signal.signal(signal.SIGINT, signal.SIG_IGN)
         if node is not None:
             close = getattr(node, 'close', None)
