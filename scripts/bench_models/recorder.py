@@ -172,7 +172,7 @@ def bench():
     env.setdefault('ROS_DOMAIN_ID', '77')
     best, first_drop = None, None
     with tempfile.TemporaryDirectory() as tmp:
-        for rate in (1, 2, 4, 8, 16, 32):
+        for rate in (1, 2, 4, 8, 16, 20, 24, 28, 32):
             sent, got, wall = _recorder_run(rate, 3.0, env, tmp)
             print(f'  recorder at {rate:g}x real time ({sent / wall:.0f} msg/s offered): '
                   f'{got}/{sent} recorded', file=sys.stderr)

@@ -141,18 +141,31 @@ def run_scenario(name, sets, out):
 
 
 def graph_rates(rtt, vessels):
+    """Each graph's real-time factor, and its CPU per simulated second (all its processes,
+    the start-up of a 0.5 s run subtracted): the cores divided by that bound the factor."""
     print('== full graphs, lockstep (scripts/run: plant + controllers + recorder)')
+    cores = os.cpu_count()
     for vessel in vessels:
         name, sets, _, _ = GRAPHS[vessel]
+        sets = sets + ['metrics=null', 'plots=null']
         with tempfile.TemporaryDirectory() as out:
-            sim_s, wall, total = run_scenario(name, sets + ['metrics=null', 'plots=null'], out)
+            cpu0 = _children_cpu()
+            sim_s, wall, total = run_scenario(name, sets, out)
+            cpu = _children_cpu() - cpu0
             with open(os.path.join(out, 'scenario.yaml')) as f:
                 import yaml
                 dt = yaml.safe_load(f).get('dt') or _default_dt(vessel)
+        with tempfile.TemporaryDirectory() as out:
+            cpu0 = _children_cpu()
+            short, _, _ = run_scenario(name, sets + ['duration=0.5'], out)
+            start_cpu = _children_cpu() - cpu0
+        per_sim_s = (cpu - start_cpu) / (sim_s - short)
         steps = sim_s / dt / wall
         print(f'{vessel} ({name}, {sim_s:g} s): real-time factor {sim_s / wall:.1f}x, '
               f'{steps:.0f} plant steps/s' + (f' = {steps / rtt:.2f} x the bare round-trip rate'
-                                              if rtt else '') + f' ({total:.1f} s with start-up)')
+                                              if rtt else '') + f' ({total:.1f} s with start-up)'
+              f'; CPU {per_sim_s * 1e3:.0f} ms per simulated s, so at most '
+              f'{cores / per_sim_s:.1f}x on {cores} cores')
 
 
 def _default_dt(vessel):
