@@ -1,6 +1,6 @@
 """scripts/bench: figures, printed, never asserted.
 
-    scripts/bench [--quick] [--only baseline,models,graphs,jitter,fleet,startup,more]
+    scripts/bench [--quick] [--only baseline,models,graphs,jitter,fleet,startup,campaign,more]
 
 - the messaging baseline: a bare rclpy publish -> echo in another process -> receive round
   trip, with the standard executor and with the EventsExecutor, in the same run;
@@ -13,6 +13,8 @@
 - the fleet: `rov_fleet_10` (ten ROVs in one world) in lockstep, and whether every vessel's
   topics were recorded;
 - start-up: the wall time of a 0.5 s scenario, plots included;
+- campaign scaling: one 20-case library campaign on 1 and on 2 local Dask workers, the wall
+  time ratio, and whether both give the same results;
 - further figures from scripts/bench_models/*.py (each a `bench()` returning rows).
 """
 import argparse
@@ -274,6 +276,33 @@ def startup():
     print(f'0.5 s scenario: {min(times):.2f} s wall (best of 3; {spread})')
 
 
+CAMPAIGN = ['rov_station_keeping', '--library', '--seeds', '1-20', '--set', 'duration=20',
+            '--set', 'plots=null']
+
+
+def campaign_scaling():
+    """The same 20-case library campaign on 1 and on 2 workers: wall times, their ratio, and
+    whether every case's measures are equal."""
+    import pandas as pd
+    print('== campaign: 20 library cases of rov_station_keeping (20 s each), 1 and 2 workers')
+    walls, rows = {}, {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for workers in (1, 2):
+            out = os.path.join(tmp, f'w{workers}')
+            t0 = time.monotonic()
+            subprocess.run([os.path.join(root(), 'scripts', 'campaign'), *CAMPAIGN,
+                            '--workers', str(workers), '--out', out], check=True,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            walls[workers] = time.monotonic() - t0
+            rows[workers] = pd.read_csv(os.path.join(out, 'results.csv')).sort_values('case')
+    measures = [c for c in rows[1].columns if c not in ('wall_s', 'host', 'log_tail')]
+    same = rows[1][measures].reset_index(drop=True).equals(
+        rows[2][measures].reset_index(drop=True))
+    print(f'1 worker {walls[1]:.1f} s, 2 workers {walls[2]:.1f} s: ratio '
+          f'{walls[2] / walls[1]:.2f}; same results: {"yes" if same else "no"} '
+          f'({len(rows[1])} cases, {len(measures)} columns compared)')
+
+
 def _children_cpu():
     r = resource.getrusage(resource.RUSAGE_CHILDREN)
     return r.ru_utime + r.ru_stime
@@ -292,7 +321,7 @@ def extra_benches():
 
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='scripts/bench', description=__doc__.split('\n')[0])
-    ap.add_argument('--only', default='baseline,models,graphs,jitter,fleet,startup,more',
+    ap.add_argument('--only', default='baseline,models,graphs,jitter,fleet,startup,campaign,more',
                     help='comma-separated sections')
     ap.add_argument('--quick', action='store_true', help='the ROV only, a shorter fleet run')
     a = ap.parse_args(argv)
@@ -321,6 +350,8 @@ def main(argv=None):
         fleet(10.0 if a.quick else 60.0)
     if 'startup' in parts:
         startup()
+    if 'campaign' in parts:
+        campaign_scaling()
     if 'more' in parts:
         rows = extra_benches()
         if rows:
