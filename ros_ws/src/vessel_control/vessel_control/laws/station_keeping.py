@@ -6,9 +6,10 @@ f = -K1 e1 - K2 e2 (e1 position error, e2 velocity error) with K = M k scaled by
 inertia M, from a Lyapunov function V = e'Pe with V' <= -2 a V + E: exponential convergence at
 rate a into a set whose size E grows with the unmodelled force. Its gain formulas are only partly
 legible (k1 = 2 a d1, k2 = 2 l, ...). Here the gains are set from the one design rate a per
-axis, and an integral term is added because a steady current is a constant force (48 N in sway
-at 0.3 m/s cross current) that a PD law would only resist with a standing offset of
-48 N / (M k1):
+axis, and an integral term is added because a steady current is a constant force F (in sway at
+0.3 m/s of cross current 31 N one way, 48 N the other: the identified drag depends on the
+direction, docs/rov.md#direction-dependent-drag) that a PD law would only resist with a standing
+offset of F / (M k1):
 
     f = M (-k1 e1 - k2 e2 - ki int e1),   k1 = 3 a^2, k2 = 3 a, ki = a^3
 
