@@ -63,22 +63,32 @@ def client_for(workers=None, scheduler=None):
 
 def run(campaign, out_dir, root, workers=None, scheduler=None, progress=None):
     """Every case's row (previous ones reused); `progress(done, total)` after each case."""
+    return run_many([(campaign, out_dir)], root, workers, scheduler, progress)[0]
+
+
+def run_many(campaigns, root, workers=None, scheduler=None, progress=None):
+    """The rows of several campaigns [(campaign, out_dir)] run on one cluster through one client,
+    their cases submitted in that order: a list of row lists, one per campaign."""
     from dask.distributed import as_completed
     commit = git_commit(root)
-    os.makedirs(os.path.join(out_dir, 'cases'), exist_ok=True)
-    todo = jobs(campaign, out_dir, root, commit)
-    rows = [prev for _, prev in todo if prev is not None]
-    pending = [job for job, prev in todo if prev is None]
+    results, pending = [], []
+    for i, (campaign, out_dir) in enumerate(campaigns):
+        os.makedirs(os.path.join(out_dir, 'cases'), exist_ok=True)
+        todo = jobs(campaign, out_dir, root, commit)
+        results.append([prev for _, prev in todo if prev is not None])
+        pending += [(i, out_dir, job) for job, prev in todo if prev is None]
+    total = sum(map(len, results)) + len(pending)
+    done = total - len(pending)
     if progress:
-        progress(len(rows), len(todo))
+        progress(done, total)
     if not pending:
-        return rows
+        return results
     client = client_for(workers, scheduler)
     try:
         futures = {client.submit(run_case, job, key=f"case-{job['case']}-{time.time_ns()}",
-                                 pure=False): job for job in pending}
+                                 pure=False): (i, out_dir, job) for i, out_dir, job in pending}
         for future in as_completed(futures):
-            job = futures[future]
+            i, out_dir, job = futures[future]
             try:
                 row = future.result()
             except Exception as e:           # the task itself failed (a worker lost twice...)
@@ -88,15 +98,16 @@ def run(campaign, out_dir, root, workers=None, scheduler=None, progress=None):
             row['scenario_hash'] = job['scenario_hash']
             with open(os.path.join(out_dir, 'cases', f"{job['case']}.json"), 'w') as f:
                 json.dump(row, f, indent=1, sort_keys=True, allow_nan=True)
-            rows.append(row)
+            results[i].append(row)
+            done += 1
             if progress:
-                progress(len(rows), len(todo))
+                progress(done, total)
     finally:
         client.close()
         cluster = getattr(client, 'cluster', None)
         if cluster is not None:
             cluster.close()
-    return rows
+    return results
 
 
 def terminal_progress(total_label='cases'):

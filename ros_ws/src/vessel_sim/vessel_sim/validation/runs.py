@@ -1,7 +1,6 @@
 """The validation's scenario runs through the campaign engine: one case per distinct scenario and
 overrides, all on one Dask cluster, each kept (bag and summary) for the rows' extractors. A rerun
 into the same directory reuses the cases done with the same commit (the engine's rule)."""
-import concurrent.futures
 import hashlib
 import json
 import os
@@ -70,35 +69,26 @@ def _duration(scenario, sets):
 
 
 def run_all(keys, out_dir, root, library=False, workers=None, timeout=0.0, progress=None):
-    """{(scenario, sets): Run} for every key, the longest scenarios first."""
+    """{(scenario, sets): Run} for every key, the longest scenarios first, all submitted through
+    one client of one cluster."""
     keys = sorted(keys, key=lambda k: -_duration(*k))
-    if not keys:
-        return {}
+    runs, campaigns = {}, []
     for scenario, sets in keys:
-        _forget_without_bag(case_dir(out_dir, scenario, sets))
-    client = engine.client_for(workers)
-    address = client.scheduler.address
-    done = []
-
-    def one(key):
-        scenario, sets = key
+        directory = case_dir(out_dir, scenario, sets)
+        _forget_without_bag(directory)
         try:
-            row = engine.run(campaign_for(scenario, sets, library, timeout),
-                             case_dir(out_dir, scenario, sets), root, scheduler=address)[0]
+            campaigns.append(((scenario, sets),
+                              (campaign_for(scenario, sets, library, timeout), directory)))
         except (ValueError, OSError) as e:      # a scenario that does not load: no case
-            row = {'status': 'failed', 'log_tail': f'{type(e).__name__}: {e}'}
-        done.append(key)
-        if progress:
-            progress(len(done), len(keys))
-        return key, Run(scenario, sets, row)
-
-    try:
-        threads = 2 * len(client.scheduler_info()['workers'])
-        with concurrent.futures.ThreadPoolExecutor(max(1, threads)) as pool:
-            return dict(pool.map(one, keys))
-    finally:
-        client.close()
-        client.cluster.close()
+            runs[scenario, sets] = Run(scenario, sets, {'status': 'failed',
+                                                         'log_tail': f'{type(e).__name__}: {e}'})
+    failed = len(runs)
+    rows = engine.run_many([c for _, c in campaigns], root, workers,
+                           progress=(lambda done, total: progress(failed + done, len(keys)))
+                           if progress else None)
+    for ((scenario, sets), _), found in zip(campaigns, rows):
+        runs[scenario, sets] = Run(scenario, sets, found[0])
+    return runs
 
 
 def _forget_without_bag(directory):
