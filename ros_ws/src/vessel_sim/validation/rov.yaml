@@ -753,13 +753,13 @@ rows:
   source:
     docs: docs/rov.md#source-study
     section: 'report slides: vehicle table'
+  scenario: rov_speed_trial
   measure:
-    extractor: rov_top_speed
-    args:
-      direction: ahead
+    key: top_speed_m_s
     unit: m/s
   expected: 0.8 m/s
   tolerance:
     rel: 0.1
-  reason: 'steady speed ahead with both horizontal thrusters at their 100 N limit, calm water;
-    10 %: a rounded figure of a vehicle table'
+  reason: 'steady speed ahead with both horizontal thrusters at their 100 N limit, calm water,
+    with the 130 m tether paid out across the run (rov_speed_trial); 10 %: a rounded figure of a
+    vehicle table'

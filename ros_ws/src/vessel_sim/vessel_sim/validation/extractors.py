@@ -82,9 +82,14 @@ ID_LEVELS = (10.0, 20.0, 35.0, 50.0, 65.0)       # N per thruster, inside both t
 ID_TIME = 80.0                                  # s to a steady state (slowest: heave, 13 s)
 
 
-def _rov_sim():
+def _rov_frame():
+    """The ROV in still water without its tether. The model takes the slides' identified
+    coefficients as the frame's own drag and adds the tether on top of them (docs/rov.md#tether),
+    so the identification rows identify the frame alone (with the tether, a steady run reads its
+    drag too: 38 instead of 5.9 N s/m in sway); the top speed is a scenario with the tether."""
     from ..simulation import Simulation
-    return Simulation.from_config('rov', seed=0, environment={'current': {'speed': 0.0}})
+    return Simulation.from_config('rov', seed=0, overrides={'model.tether_length': 0.0},
+                                  environment={'current': {'speed': 0.0}})
 
 
 def _rov_run(sim, demand, duration, record=False):
@@ -110,7 +115,7 @@ def _rov_run(sim, demand, duration, record=False):
 def _rov_fit(axis, direction):
     """(b, c, n): least squares of F = b x + c x|x| + n over steady runs at ID_LEVELS, the
     slides' per-axis model with its constant term (net buoyancy in heave)."""
-    sim = _rov_sim()
+    sim = _rov_frame()
     sign = 1.0 if direction in POSITIVE else -1.0
     xs, fs = [], []
     for level in ID_LEVELS:
@@ -133,7 +138,7 @@ def rov_identified_drag(axis, direction, term):
 def rov_identified_inertia(axis, level=50.0, duration=6.0):
     """Inertia (incl. added mass) fitted to the transient from rest under a thrust step:
     m = sum((F - D(x)) a) / sum(a^2), D from the identified drag of that direction."""
-    sim = _rov_sim()
+    sim = _rov_frame()
     states, forces = _rov_run(sim, [level * p for p in PATTERN[axis]], duration, record=True)
     direction = {'surge': 'forward', 'sway': 'starboard', 'heave': 'down', 'yaw': 'starboard'}
     b, c, n = _rov_fit(axis, direction[axis])
@@ -153,15 +158,6 @@ def rov_thrust_at_voltage(axis, voltage):
     omega = np.sign(volts) * np.sqrt(model.motor_kv * np.abs(volts) / model.motor_kq)
     produced = thrusts(model.kernel_params, omega, 0.0, 0.0, 0.0, 0.0, 1025.0)
     return float(abs((model.configuration @ np.asarray(produced))[AXES[axis]]))
-
-
-def rov_top_speed(direction='ahead', duration=120.0):
-    """Steady surge speed with both horizontal thrusters at their limit."""
-    sim = _rov_sim()
-    m = sim.model
-    level = m.thrust_forward_max if direction == 'ahead' else -m.thrust_reverse_max
-    states, _ = _rov_run(sim, [level, level, 0.0, 0.0], duration)
-    return float(abs(states[-1][6]))
 
 
 # ---- ship: design point and engine -----------------------------------------------------------
