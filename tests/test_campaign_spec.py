@@ -54,3 +54,15 @@ def test_bad_specs_name_the_key(spec, needle):
     with pytest.raises(ParameterError) as err:
         from_mapping(spec).cases()
     assert needle in str(err.value)
+
+
+def test_every_value_reaches_the_run_as_it_was_given():
+    """A case's --set text reads back (as scripts/run reads it, YAML) to the value given: null,
+    booleans, floats, lists and strings alike."""
+    import yaml
+    given = {'plots': None, 'model.publish_tf': False, 'duration': 30.0, 'initial.down': 5,
+             'nodes.0.parameters.mode': 'platform', 'environment.current.speed': 1e-17,
+             'model.tether_surface_north': [1.0, 2.0]}
+    case = from_mapping({'scenario': 'x', 'seeds': 1, 'set': given}).cases()[0]
+    back = dict(s.split('=', 1) for s in case.sets)
+    assert {k: yaml.safe_load(back[k]) for k in given} == given

@@ -79,11 +79,14 @@ def draw(kind, args, rng):
 
 
 def _value_text(v):
-    """A --set value as YAML text (floats exactly)."""
+    """A --set value as YAML text that reads back to it (floats exactly; YAML 1.1 reads an
+    exponent without a point, 1e-17, as a string)."""
     if isinstance(v, float):
-        return repr(v) if math.isfinite(v) else ('.nan' if math.isnan(v) else
-                                                 ('.inf' if v > 0 else '-.inf'))
-    return json.dumps(v) if isinstance(v, (list, dict)) else str(v)
+        if not math.isfinite(v):
+            return '.nan' if math.isnan(v) else ('.inf' if v > 0 else '-.inf')
+        text = repr(v)
+        return text.replace('e', '.0e') if 'e' in text and '.' not in text else text
+    return json.dumps(v) if v is None or isinstance(v, (bool, list, dict)) else str(v)
 
 
 @dataclasses.dataclass

@@ -276,7 +276,7 @@ def startup():
     print(f'0.5 s scenario: {min(times):.2f} s wall (best of 3; {spread})')
 
 
-CAMPAIGN = ['rov_station_keeping', '--library', '--seeds', '1-20', '--set', 'duration=20',
+CAMPAIGN = ['rov_station_keeping', '--library', '--seeds', '1-20', '--set', 'duration=30',
             '--set', 'plots=null']
 
 
@@ -284,7 +284,7 @@ def campaign_scaling():
     """The same 20-case library campaign on 1 and on 2 workers: wall times, their ratio, and
     whether every case's measures are equal."""
     import pandas as pd
-    print('== campaign: 20 library cases of rov_station_keeping (20 s each), 1 and 2 workers')
+    print('== campaign: 20 library cases of rov_station_keeping (30 s each), 1 and 2 workers')
     walls, rows = {}, {}
     with tempfile.TemporaryDirectory() as tmp:
         for workers in (1, 2):
