@@ -53,18 +53,21 @@ class Ledger:
     def readers(self, topic):
         return [n for n, a in self.latest.items() if topic in a.inputs]
 
+    def _current(self, producers):
+        """(key, latest announcement) of the producers {name: instance} still in that instance."""
+        for name, instance in producers.items():
+            a = self.latest.get(name)
+            if a is not None and a.instance == instance:
+                yield (name, instance), a
+
     def expected(self, topic, lo_ns, hi_ns, producers):
         """Messages on `topic` the producers {name: instance} announced in (lo_ns, hi_ns]; a
         producer that never ticks counts in total."""
         total = 0
-        for name, instance in producers.items():
-            a = self.latest.get(name)
-            if a is None or a.instance != instance:
-                continue
+        for key, a in self._current(producers):
             if a.period_ns == 0:
                 total += a.count(topic)
                 continue
-            key = (name, instance)
             stamps = self._stamps.get(key, [])
             windows = self._windows.get(key, [])
             for i in range(bisect.bisect_right(stamps, lo_ns), bisect.bisect_right(stamps, hi_ns)):
@@ -74,14 +77,11 @@ class Ledger:
     def total(self, topic, producers):
         """Messages on `topic` the producers {name: instance} announced over the whole run."""
         total = 0
-        for name, instance in producers.items():
-            a = self.latest.get(name)
-            if a is None or a.instance != instance:
-                continue
+        for key, a in self._current(producers):
             if a.period_ns == 0:
                 total += a.count(topic)
             else:
-                total += self._sums.get((name, instance), (-1, {}))[1].get(topic, 0)
+                total += self._sums.get(key, (-1, {}))[1].get(topic, 0)
         return total
 
     def prune(self, before_ns):

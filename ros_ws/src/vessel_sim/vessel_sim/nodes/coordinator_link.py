@@ -51,11 +51,12 @@ class CoordinatorLink:
     def announce(self):
         c = self.coordinator
         ready, peers = self._announced or (False, ())
+        counts = self._announced_counts()
         self.pub.publish(to_bytes(Announcement(
             source=c.name, instance=c.instance, coordinator=True, period_ns=c.period_ns,
             inputs=tuple(c.inputs), outputs=tuple(c.outputs), peers=peers, ready=ready,
             window_start_ns=self.window_start, stamp_ns=self.stamp,
-            counts=tuple(self._announced_counts()[t] for t in c.outputs), final=self.final,
+            counts=tuple(counts[t] for t in c.outputs), final=self.final,
             roster=c.roster_entries())))
 
     def _announced_counts(self):

@@ -205,7 +205,7 @@ class Plant:
             compat_point = k % self.period_every == 0
             for vn in ticking:
                 vn.link.tick(t, final)
-            if self.mode == 'lockstep' or final:      # the last tick: until all is recorded
+            if lockstep or final:      # the last tick: until all is recorded
                 if ticking or (compat_point and self.compat):
                     self._wait(executor, t, ticking, compat_point)
                 elif compat_point:

@@ -94,7 +94,7 @@ class StaticParticipant:
         t = min(a.stamp_ns for a in self.ledger.latest.values() if a.coordinator)
         if t > self.progress_ns:
             self.progress_ns = t
-            self.evaluate()
+            self._announce_stamp()
 
     def _try_final(self):
         """Announce the last tick once everything announced over the run is held."""
@@ -103,8 +103,7 @@ class StaticParticipant:
             return
         self._final_pending = False
         self.final_ns = t
-        self._announced = None
-        self.evaluate()
+        self._announce_stamp()
 
     def known_outputs(self):
         """Topics published by the participants known."""
@@ -127,12 +126,21 @@ class StaticParticipant:
         """Announce again (in every namespace) when readiness or what we know changed (also a
         matched-event callback)."""
         state = (self.ready(), tuple(sorted(self.ledger.latest)), tuple(sorted(self.inputs)),
-                 tuple((t, n) for t, (_, n) in sorted(self.outputs.items())), self.progress_ns,
-                 self.final_ns)
-        if state == self._announced:
-            return
-        self._announced = state
-        ready, peers, inputs, outputs = state[:4]
+                 tuple((t, n) for t, (_, n) in sorted(self.outputs.items())))
+        if state != self._announced:
+            self._announced = state
+            self._publish()
+
+    def _announce_stamp(self):
+        """Announce a new progress or last tick with what was last announced (readiness is not
+        evaluated again for it: that walks every input, and progress comes every few ticks)."""
+        if self._announced is None:
+            self.evaluate()
+        else:
+            self._publish()
+
+    def _publish(self):
+        ready, peers, inputs, outputs = self._announced
         if self.reads_all:
             inputs = (ALL_TOPICS,) + inputs
         msg = to_bytes(Announcement(
