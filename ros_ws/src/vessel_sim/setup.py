@@ -30,5 +30,9 @@ setup(
             'manoeuvre = vessel_sim.nodes.manoeuvre:main',
             'container = vessel_sim.nodes.container:main',
         ],
+        # each executable's Law, loaded without rclpy (vessel_sim/runtime/law.py law_class)
+        'vessel_sim.laws': [
+            'manoeuvre = vessel_sim.runtime.manoeuvre_driver:ManoeuvreDriver',
+        ],
     },
 )

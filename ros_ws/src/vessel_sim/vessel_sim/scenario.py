@@ -211,6 +211,11 @@ def namespace(vessel):
     return '/' + vessel['name']
 
 
+def topic_name(ns, topic):
+    """A topic as resolved in namespace `ns` (an absolute one stays as it is)."""
+    return topic if topic.startswith('/') else f'{ns.rstrip("/")}/{topic}'
+
+
 def vessel_view(world, vessel):
     """What a metrics or plot function of one vessel reads: the world's keys with the vessel's,
     and its namespace."""
@@ -261,24 +266,32 @@ def world_parameters(w, participants=()):
             'lockstep_period': 1.0 / float(w['control_rate'])}
 
 
-def vessel_parameters(v):
-    """Parameters of a vessel's plant node (`/<name>/plant`)."""
+def vessel_parameters(v, ros=True):
+    """Parameters of a vessel's plant node (`/<name>/plant`); `ros`: as ROS parameters can hold
+    them (nested values as text), else as they are (the library loop reads them directly)."""
+    value_of = param_value if ros else _same
     p = {'vessel': v['vessel']}
     for key in ('dt', 'state_rate', 'command_timeout'):
         if v[key] is not None:
             p[key] = float(v[key])
     if v['commands']:
-        p['command_timeline'] = json.dumps(v['commands'])
+        p['command_timeline'] = json.dumps(v['commands']) if ros else v['commands']
     for prefix in ('model', 'sensors', 'initial'):
         for k, value in _flatten(prefix + '.', v[prefix], {}).items():
-            p[k] = param_value(value)
+            p[k] = value_of(value)
     return p
 
 
 def node_parameters(world, node):
+    """Parameters of a law's node, as ROS parameters hold them (in the graph and the library
+    loop alike: a law reads the same values wherever it runs)."""
     p = {'rate': float(world['control_rate'])}
     p.update(node.get('parameters') or {})
     return {k: param_value(v) for k, v in p.items()}
+
+
+def _same(v):
+    return v
 
 
 def node_name(node):

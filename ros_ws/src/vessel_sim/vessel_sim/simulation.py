@@ -79,12 +79,13 @@ class Simulation:
     def truth(self):
         return self.model.truth(self.t, self.x, self.cmd, self.env)
 
-    def sample_sensors(self, names=None):
-        """[(name, measurement or None)] for the sensors due at this step (or `names`)."""
+    def sample_sensors(self, names=None, truth=None):
+        """[(name, measurement or None)] for the sensors due at this step (or `names`), from
+        `truth` (default: the truth of this step)."""
         names = self.due_sensors() if names is None else names
         if not names:
             return []
-        truth = self.truth()
+        truth = self.truth() if truth is None else truth
         return [(n, self.sensors[n].sample(truth, self.env)) for n in names]
 
     def step(self):

@@ -4,5 +4,4 @@ from vessel_sim.nodes.participant import main_for
 
 from ..controllers.depth_pitch import DepthPitch
 
-LAW = DepthPitch
-main = main_for(LAW)
+main = main_for(DepthPitch)

@@ -4,5 +4,4 @@ from vessel_sim.nodes.participant import main_for
 
 from ..controllers.foil_height import FoilHeight
 
-LAW = FoilHeight
-main = main_for(LAW)
+main = main_for(FoilHeight)

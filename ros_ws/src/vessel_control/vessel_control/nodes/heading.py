@@ -4,5 +4,4 @@ from vessel_sim.nodes.participant import main_for
 
 from ..controllers.heading import Heading
 
-LAW = Heading
-main = main_for(LAW)
+main = main_for(Heading)

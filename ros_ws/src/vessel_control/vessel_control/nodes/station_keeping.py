@@ -4,5 +4,4 @@ from vessel_sim.nodes.participant import main_for
 
 from ..controllers.station_keeping import StationKeeping
 
-LAW = StationKeeping
-main = main_for(LAW)
+main = main_for(StationKeeping)

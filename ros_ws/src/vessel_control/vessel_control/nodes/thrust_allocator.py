@@ -4,5 +4,4 @@ from vessel_sim.nodes.participant import main_for
 
 from ..controllers.thrust_allocator import ThrustAllocator
 
-LAW = ThrustAllocator
-main = main_for(LAW)
+main = main_for(ThrustAllocator)

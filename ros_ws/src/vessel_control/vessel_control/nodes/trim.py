@@ -3,5 +3,4 @@ from vessel_sim.nodes.participant import main_for
 
 from ..controllers.trim import Trim
 
-LAW = Trim
-main = main_for(LAW)
+main = main_for(Trim)

@@ -5,12 +5,13 @@ A tick t (a multiple of the participant's period, announced by the coordinator, 
 tick it was admitted at) is computed once, for every input topic, it holds at least as many
 messages stamped in its window (previous tick, t] as the producers admitted in the roster have
 announced for that window, and every such producer has announced its own latest tick at or
-before t. A producer that never ticks (a setpoint publisher) counts in total. The messages are
-handed over sorted by (stamp, input order, arrival), never in arrival order.
+before t. A producer that never ticks (a setpoint publisher) counts in total. Which messages
+are handed over, and in which order: lockstep/window.py.
 """
 import bisect
 
 from .ledger import Ledger
+from .window import Window
 
 
 class Follower:
@@ -22,16 +23,13 @@ class Follower:
             raise ValueError('a follower needs a period > 0')
         self.name, self.instance = name, instance
         self.inputs = list(inputs)
-        self.schedule = set(schedule_inputs)
         self.period_ns = int(period_ns)
         self.ledger = Ledger(name)
-        self._index = {t: i for i, t in enumerate(self.inputs)}
         self._coord = {}            # stamp -> latest coordinator announcement for it
         self._entry = None          # our entry in the latest roster heard
-        self._buffer = []           # (stamp, input index, seq, topic, item), unsorted
+        self._window = Window(self.inputs, schedule_inputs)
         self._stamps = {t: [] for t in self.inputs}   # received stamps per topic, sorted
         self._totals = dict.fromkeys(self.inputs, 0)
-        self._seq = 0
         self.last_tick = None
 
     # -- what arrives ----------------------------------------------------------------------------
@@ -45,8 +43,7 @@ class Follower:
         return changed
 
     def on_message(self, topic, stamp_ns, item):
-        self._seq += 1
-        self._buffer.append((stamp_ns, self._index[topic], self._seq, topic, item))
+        self._window.add(topic, stamp_ns, item)
         bisect.insort(self._stamps[topic], stamp_ns)
         self._totals[topic] += 1
 
@@ -124,23 +121,14 @@ class Follower:
         return True
 
     def _take(self, t, lo):
-        due, keep = [], []
-        for item in self._buffer:
-            stamp, _, _, topic, _ = item
-            if topic in self.schedule or stamp <= t:
-                if topic in self.schedule or stamp > lo or self.last_tick is not None:
-                    due.append(item)       # samples from before admission are not ours
-            else:
-                keep.append(item)
-        self._buffer = keep
-        due.sort(key=lambda item: item[:3])
+        due = self._window.take(t, lo if self.last_tick is None else None)
         self.last_tick = t
         for topic, stamps in self._stamps.items():
             del stamps[:bisect.bisect_right(stamps, lo)]
         for stamp in [s for s in self._coord if s <= t]:
             del self._coord[stamp]
         self.ledger.prune(lo)
-        return [(topic, item) for _, _, _, topic, item in due]
+        return due
 
 
 def _entry(a, name, instance):

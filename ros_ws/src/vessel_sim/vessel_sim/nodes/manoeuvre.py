@@ -2,5 +2,4 @@
 from ..runtime.manoeuvre_driver import ManoeuvreDriver
 from .participant import main_for
 
-LAW = ManoeuvreDriver
-main = main_for(LAW)
+main = main_for(ManoeuvreDriver)

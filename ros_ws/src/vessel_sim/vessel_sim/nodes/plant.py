@@ -34,10 +34,12 @@ from rosgraph_msgs.msg import Clock
 from ..models.base import ParameterError
 from ..runtime import convert
 from ..runtime.diagnostics import WARN
+from ..runtime.engine import Engine
 from ..runtime.vessel import COMMAND_TOPICS, VesselPlant, yaml_text
 from ..runtime.world import World
-from .common import CLOCK_QOS, LATCHED, NUDGE_AFTER, RELIABLE, NodeParams, \
-    make_executor, ros_log, run_node, stopped_by_signal
+from .barrier import Barrier, Outside
+from .common import CLOCK_QOS, LATCHED, RELIABLE, NodeParams, make_executor, ros_log, \
+    run_node, stopped_by_signal
 from .coordinator_link import CoordinatorLink
 
 COMMAND_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
@@ -68,15 +70,15 @@ class VesselNode:
         self._names = {rel: p.topic_name for rel, p in self.pubs.items()}
         vessel.emit = self.emit
         # latched, before the first /clock: the recorder holds them before t = 0 (announced)
-        for topic, data in vessel.static_messages():
-            self.pubs[topic].publish(data)
+        for topic, out in vessel.static_messages():
+            self.pubs[topic].publish(out.data)
             self.link.count(self._names[topic])
 
-    def emit(self, topic, msg):
+    def emit(self, topic, out):
         if self.hold:
-            self.held_out.append((self.pubs[topic], msg))
+            self.held_out.append((self.pubs[topic], out.data))
         else:
-            self.pubs[topic].publish(msg)
+            self.pubs[topic].publish(out.data)
         self.link.count(self._names[topic])
 
     def release(self):
@@ -131,46 +133,46 @@ class Plant:
             self.nodes.append(VesselNode(node, vessel, grid, mine,
                                          self.clock_pub if i == 0 else None,
                                          hold=self.mode == 'realtime'))
-        self.compat = self._compat_topics(compat)
-        self.absent = {}             # compatibility topic -> tick it timed out at
-        self.answered = set()        # compatibility topics answered once (no more nudges)
-        self.reported = set()        # compatibility topics reported on /diagnostics
+        self.outside = self._outside(compat)
+        self.barrier = Barrier([vn.link for vn in self.nodes], self.lockstep_timeout,
+                               self._report, nudge=self._publish_clock)
         for node, vessel in plants:
             vessel.diag.log(0, f'{vessel.kind} {vessel.name}: dt {vessel.sim.dt:g} s, '
                             f'{len(vessel.sim.sensors)} sensors, mode {self.mode}')
 
-    def _compat_topics(self, topics):
-        out = []
+    def _outside(self, topics):
+        """The compatibility mode's outside command topics (lockstep_topics), or None."""
+        if not topics:
+            return None
+        found = {}
         for topic in topics:
-            found = [(vn, rel) for vn in self.nodes for rel in vn.subs
-                     if topic in (rel, vn.subs[rel].topic_name)]
-            if not found:
+            hits = {vn.subs[rel].topic_name: (vn, rel) for vn in self.nodes for rel in vn.subs
+                    if topic in (rel, vn.subs[rel].topic_name)}
+            if not hits:
                 raise ParameterError('lockstep_topics', topic, 'command topics of the vessels: ' +
                                      ', '.join(s.topic_name for vn in self.nodes
                                                for s in vn.subs.values()))
-            out.extend(found)
-        return out
+            found.update(hits)
+        self._owner = {fq: vn for fq, (vn, _) in found.items()}
 
-    # -- start -----------------------------------------------------------------------------------
-    def _start(self, executor):
-        deadline = time.monotonic() + self.startup_timeout
-        while rclpy.ok():
-            ready = [vn.link.evaluate() for vn in self.nodes]
-            for vn, ok in zip(self.nodes, ready):
-                if not vn.coordinator.started:
-                    vn.coordinator.start(ok)
-            if all(vn.coordinator.started for vn in self.nodes):
-                return
-            if time.monotonic() > deadline:
-                missing = sorted(n for vn in self.nodes for n in vn.coordinator.expected
-                                 if n not in vn.coordinator.roster)
-                self.root.get_logger().warning(
-                    f'starting after {self.startup_timeout:g} s without {", ".join(missing)}')
-                for vn in self.nodes:
-                    vn.coordinator.expected = set()
-                    vn.coordinator.start(True)
-                return
-            executor.spin_once(timeout_sec=0.05)
+        def waived(fq):             # a participant publishes it: the barrier covers it
+            c = self._owner[fq].coordinator
+            return bool(c.ledger.producers(fq, c.roster))
+
+        def first_wait(fq, t):
+            self._owner[fq].vessel.diag.report(
+                'compatibility lockstep', f'{fq}: no participant publishes it; waiting for a '
+                'command stamped at each tick (not exact, see docs/lockstep.md)', WARN, t)
+        return Outside({fq: (lambda vn=vn, rel=rel: vn.vessel.inbox.latest(rel))
+                        for fq, (vn, rel) in found.items()}, waived, first_wait)
+
+    def _report(self, where, text, t_ns):
+        vn = self._owner[where] if isinstance(where, str) else \
+            next(vn for vn in self.nodes if vn.link is where)
+        vn.vessel.diag.report('lockstep timeout', text, WARN, t_ns)
+
+    def _publish_clock(self, t_ns):
+        self.clock_pub.publish(convert.clock(t_ns).data)
 
     # -- stepping --------------------------------------------------------------------------------
     def spin(self):
@@ -179,129 +181,54 @@ class Plant:
             executor.add_node(vn.node)
         if self.root not in [vn.node for vn in self.nodes]:
             executor.add_node(self.root)
-        self._start(executor)
+        self.executor = executor
+        self.barrier.start(executor, self.startup_timeout, self.root.get_logger().warning)
         # What start-up built lives to the end: out of the collector's way, so that its full
         # collections stay short (a realtime step must not stall on one).
         gc.freeze()
-        world = self.world
-        end = world.end_ns(self.duration)
-        wall0 = time.monotonic()
-        lockstep = self.mode == 'lockstep'
-        k = 0
-        while rclpy.ok():
-            t = world.t_ns
-            final = end is not None and t >= end
-            world.publish()                 # realtime: held until the step is due
-            if final:
-                for v in world.vessels:
-                    v.diag.publish(t)
-            if self.mode == 'realtime':
-                self._pace(executor, wall0 + t * 1e-9 / self.rate)
-                for vn in self.nodes:
-                    vn.release()
-            self.clock_pub.publish(convert.clock(t))
-            ticking = [vn for vn in self.nodes if vn.coordinator.announces_at(t) or final or
-                       (lockstep and vn.coordinator.readers_behind(t))]
-            compat_point = k % self.period_every == 0
-            for vn in ticking:
-                vn.link.tick(t, final)
-            if lockstep or final:      # the last tick: until all is recorded
-                if ticking or (compat_point and self.compat):
-                    self._wait(executor, t, ticking, compat_point)
-                elif compat_point:
-                    executor.spin_once(timeout_sec=0.0)
-            if final:
-                break
-            world.advance()
-            k += 1
+        self.wall0 = time.monotonic()
+        realtime = self.mode == 'realtime'
+        Engine(self.world, self.duration, self._publish_clock, self._sync,
+               self._pace if realtime else None, rclpy.ok).run()
         if stopped_by_signal():      # the context is gone: nothing more can be sent
             return
-        wall = time.monotonic() - wall0
+        wall = time.monotonic() - self.wall0
         if wall > 0:
-            sim_t = world.t_ns * 1e-9
+            sim_t = self.world.t_ns * 1e-9
             self.root.get_logger().info(f'done: {sim_t:.2f} s simulated in {wall:.2f} s wall '
                                         f'(real-time factor {sim_t / wall:.1f})')
 
-    @staticmethod
-    def _pace(executor, due):
-        """Realtime: take commands until the wall time `due`; the last millisecond in a plain
-        sleep, which wakes closer to its deadline than the executor's wait."""
+    def _sync(self, t, final):
+        """Between the outputs of grid point t and its commands: announce t to the
+        participants ticking there and, in lockstep (and at the end), wait for them."""
+        lockstep = self.mode == 'lockstep'
+        ticking = [vn for vn in self.nodes if vn.coordinator.announces_at(t) or final or
+                   (lockstep and vn.coordinator.readers_behind(t))]
+        compat_point = (t // self.world.grid_ns) % self.period_every == 0
+        for vn in ticking:
+            vn.link.tick(t, final)
+        if lockstep or final:      # the last tick: until all is recorded
+            outside = self.outside if compat_point else None
+            if ticking or outside:
+                self.barrier.wait(self.executor, t, [vn.link for vn in ticking], outside)
+            elif compat_point:
+                self.executor.spin_once(timeout_sec=0.0)
+
+    def _pace(self, t):
+        """Realtime: take commands until the wall time of t; the last millisecond in a plain
+        sleep, which wakes closer to its deadline than the executor's wait. Then let what the
+        vessels hold for t go."""
+        due = self.wall0 + t * 1e-9 / self.rate
         while rclpy.ok():
             remaining = due - time.monotonic()
             if remaining <= 0.0:
-                return
+                break
             if remaining <= PACE_SLEEP:
                 time.sleep(remaining)
-                return
-            executor.spin_once(timeout_sec=remaining - PACE_SLEEP)
-
-    def _wait(self, executor, t, ticking, compat_point):
-        """Until every participant ticking at t has announced it and its commands are held
-        (and, in compatibility mode, each outside topic has a command stamped >= t)."""
-        deadline = time.monotonic() + self.lockstep_timeout
-        nudge = time.monotonic() + NUDGE_AFTER
-        while rclpy.ok():
-            late, short = [], []
-            for vn in ticking:
-                names, topics = vn.link.waiting(t)
-                late += [(vn, n) for n in names]
-                short += [(vn, x) for x in topics]
-            compat = [c for c in self._compat_waits(t) if compat_point]
-            if not (late or short or compat):
-                self.answered.update(self.compat)
                 break
-            now = time.monotonic()
-            if now >= deadline:
-                if not self._timeout(t, late, short, compat):
-                    break
-                deadline = now + self.lockstep_timeout
-                continue
-            if compat and not all(c in self.answered for c in compat) and now >= nudge:
-                self.clock_pub.publish(convert.clock(t))
-                nudge = now + NUDGE_AFTER
-            executor.spin_once(timeout_sec=min(0.5, deadline - now))
-        for vn in ticking:
-            vn.coordinator.consumed(t)
-
-    def _compat_waits(self, t):
-        """Outside command topics (no participant publishes them) without a command for t."""
-        out = []
-        for vn, rel in self.compat:
-            inbox = vn.vessel.inbox
-            if (vn, rel) in self.absent:
-                if inbox.latest(rel) <= self.absent[vn, rel]:
-                    continue            # not heard again since it timed out
-                del self.absent[vn, rel]
-            if inbox.latest(rel) >= t or vn.coordinator.ledger.producers(
-                    vn.subs[rel].topic_name, vn.coordinator.roster):
-                continue
-            if (vn, rel) not in self.reported:
-                self.reported.add((vn, rel))
-                vn.vessel.diag.report('compatibility lockstep', f'{rel}: no participant '
-                                      'publishes it; waiting for a command stamped at each '
-                                      'tick (not exact, see docs/lockstep.md)', WARN, t)
-            out.append((vn, rel))
-        return out
-
-    def _timeout(self, t, late, short, compat):
-        """A tick waited lockstep_timeout: declare the dead absent (True: wait on for the others)
-        or give up on messages that never came (False)."""
-        when = f't = {t * 1e-9:.3f} s within {self.lockstep_timeout:g} s'
-        for vn in {vn for vn, _ in late}:
-            for name in vn.coordinator.timeout([n for v, n in late if v is vn]):
-                vn.vessel.diag.report('lockstep timeout', f'{name} did not answer {when}; '
-                                      'going on without it until it is heard again', WARN, t)
-            vn.link.announce()
-        for vn, rel in compat:
-            self.absent[vn, rel] = t
-            vn.vessel.diag.report('lockstep timeout', f'no {rel} for {when}; going on without '
-                                  'waiting for it until it is heard again', WARN, t)
-        if late or compat:
-            return True
-        for vn, topic in short:
-            vn.vessel.diag.report('lockstep timeout', f'messages announced on {topic} for {when} '
-                                  'did not arrive; going on without them', WARN, t)
-        return False
+            self.executor.spin_once(timeout_sec=remaining - PACE_SLEEP)
+        for vn in self.nodes:
+            vn.release()
 
     def destroy_node(self):
         for vn in self.nodes:

@@ -35,7 +35,8 @@ from ..bag.playback import PlaybackClock, parse_remaps, schedule, select_topics
 from ..bag.reader import Bag, BagReadError
 from ..bag.stamps import cdr_stamp_ns
 from ..runtime import convert
-from .common import CLOCK_QOS, NUDGE_AFTER, make_executor, run
+from .barrier import Barrier, Outside
+from .common import CLOCK_QOS, make_executor, run
 from .coordinator_link import CoordinatorLink
 from .recorder import message_class
 
@@ -130,11 +131,15 @@ class Player(Node):
         self.paused_request = args.start_paused
         self.played = 0
         self.answered = {}           # compatibility answer topic -> newest stamp received
-        self.answered_once = False   # a compatibility round completed (no more nudges)
         self.lockstep_period_ns = int(round(args.lockstep_period * 1e9))
         for topic in args.lockstep or []:
             self._answer_subscription(topic)
+        self.outside = Outside({topic: (lambda topic=topic: self.answered[topic])
+                                for topic in self.answered}) if self.answered else None
         self.links = self._links(args.participants) if args.lockstep is not None else []
+        self.barrier = Barrier(self.links, args.lockstep_timeout,
+                               lambda where, text, t_ns: self.get_logger().warning(
+                                   f'lockstep: {text}'), nudge=self._publish_clock)
 
     def _links(self, participants):
         """One coordinator per namespace of the participants (a global one, e.g. /recorder,
@@ -152,42 +157,11 @@ class Player(Node):
                                          namespace=ns, reader_lag_ns=READER_LAG_NS))
         return links
 
-    def _start_lockstep(self, executor, timeout=30.0):
-        deadline = time.monotonic() + timeout
-        while rclpy.ok() and time.monotonic() < deadline:
-            ready = [link.evaluate() for link in self.links]
-            if all(link.coordinator.started or link.coordinator.start(ok)
-                   for link, ok in zip(self.links, ready)):
-                return
-            executor.spin_once(timeout_sec=0.05)
-        missing = sorted(n for link in self.links for n in link.coordinator.expected
-                         if n not in link.coordinator.roster)
-        self.get_logger().warning(f'lockstep: starting without {", ".join(missing)}')
-        for link in self.links:
-            link.coordinator.expected = set()
-            link.coordinator.start(True)
-
     def _close_tick(self, executor, t_ns, final=False):
         """Announce tick t_ns and wait until the participants ticking there have answered."""
         for link in self.links:
             link.tick(t_ns, final)
-        deadline = time.monotonic() + self.args.lockstep_timeout
-        while rclpy.ok():
-            late = [(link, name) for link in self.links for name in link.waiting(t_ns)[0]]
-            if not late:
-                break
-            now = time.monotonic()
-            if now >= deadline:
-                for link in {link for link, _ in late}:
-                    absent = link.coordinator.timeout([n for k, n in late if k is link])
-                    self.get_logger().warning(f'lockstep: {", ".join(absent)} did not answer '
-                                              f't = {t_ns * 1e-9:.3f} s; going on without')
-                    link.announce()
-                deadline = now + self.args.lockstep_timeout
-                continue
-            executor.spin_once(timeout_sec=min(0.5, deadline - now))
-        for link in self.links:
-            link.coordinator.consumed(t_ns)
+        self.barrier.wait(executor, t_ns, self.links)
 
     def _answer_subscription(self, topic):
         type_name = self.bag.topics[topic].type if topic in self.bag.topics else None
@@ -203,36 +177,14 @@ class Player(Node):
                          history=HistoryPolicy.KEEP_LAST)
         self.create_subscription(message_class(type_name), topic, on_answer, qos, raw=True)
 
-    def _lockstep_tick(self, t_ns):
-        return bool(self.answered) and t_ns % self.lockstep_period_ns == 0 and \
-            any(stamp < t_ns for stamp in self.answered.values())
-
     def _wait_answers(self, executor, t_ns):
-        """Compatibility mode: until every --lockstep topic answered tick t_ns (or the
-        timeout)."""
-        if not self._lockstep_tick(t_ns):
-            return
-        deadline = time.monotonic() + self.args.lockstep_timeout
-        nudge = time.monotonic() + NUDGE_AFTER
-        while rclpy.ok():
-            late = [tp for tp, stamp in self.answered.items() if stamp < t_ns]
-            if not late:
-                self.answered_once = True
-                return
-            now = time.monotonic()
-            if now >= deadline:
-                self.get_logger().warning(f'lockstep: no {", ".join(late)} for t = '
-                                          f'{t_ns * 1e-9:.3f} s; going on')
-                return
-            # As the plant does in this mode: until the node under test has answered once, its
-            # /clock subscription may not have matched ours yet and the tick be lost: again.
-            if not self.answered_once and now >= nudge:
-                self._publish_clock(t_ns)
-                nudge = now + NUDGE_AFTER
-            executor.spin_once(timeout_sec=0.01)
+        """Compatibility mode: at each --lockstep-period of bag time, until every --lockstep
+        topic has answered tick t_ns (or the timeout)."""
+        if self.outside is not None and t_ns % self.lockstep_period_ns == 0:
+            self.barrier.wait(executor, t_ns, [], self.outside)
 
     def _publish_clock(self, t_ns):
-        (self.clock_pub or self.pubs['/clock']).publish(convert.clock(t_ns))
+        (self.clock_pub or self.pubs['/clock']).publish(convert.clock(t_ns).data)
 
     # -- pause / resume ------------------------------------------------------------------------
     def _apply_pause(self, pause):
@@ -277,7 +229,8 @@ class Player(Node):
         if args.delay > 0.0:
             self._idle(executor, time.monotonic() + args.delay)
         if self.links:
-            self._start_lockstep(executor)
+            self.barrier.start(executor, 30.0, lambda text: self.get_logger().warning(
+                f'lockstep: {text}'))
         self.timeline = PlaybackClock(args.rate, start, time.monotonic(),
                                       paused=self.paused_request)
         tick = None            # a lockstep tick played, announced once its time is complete

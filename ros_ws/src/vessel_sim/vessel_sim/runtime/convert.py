@@ -5,7 +5,8 @@ Frames: world `odom` (ENU, origin at the scenario's start point), body `base_lin
 their own frame ids; the callers add the vessel's frame prefix in a world of several
 (description/tree.py). Covariances come from the sensors' noise models; -1 in element 0 marks a
 quantity the sensor does not provide (sensor_msgs/Imu convention). Every function takes the
-time t_ns [ns] and returns the CDR bytes (runtime/cdr.py), ready to publish or to record.
+time t_ns [ns] and returns the message as flat values (runtime/messages.py): encoded to CDR
+where it is published or recorded, made into an object for a reader in the same process.
 """
 import importlib
 import math
@@ -23,6 +24,7 @@ from .. import frames
 from ..models.base import ParameterError
 from ..sensors import measurements as m
 from .cdr import encoder
+from .messages import Encoded
 
 TWO_PI = 2.0 * math.pi
 ZERO9 = (0.0,) * 9
@@ -47,14 +49,14 @@ def _diag(v):
 
 
 def clock(t_ns):
-    return _CLOCK.encode(_stamp(t_ns))
+    return Encoded(_CLOCK, _stamp(t_ns))
 
 
 def odometry(t_ns, x, frame='odom', child='base_link'):
     """nav_msgs/Odometry: pose of base_link in odom (ENU), twist in base_link (FLU); ground truth:
     the covariances stay zero."""
     qx, qy, qz, qw = frames.enu_quaternion_from_marine(x[3], x[4], x[5])
-    return _ODOM.encode([*_stamp(t_ns), frame, child, x[1], x[0], -x[2], qx, qy, qz, qw, *ZERO36,
+    return Encoded(_ODOM, [*_stamp(t_ns), frame, child, x[1], x[0], -x[2], qx, qy, qz, qw, *ZERO36,
                          x[6], -x[7], -x[8], x[9], -x[10], -x[11], *ZERO36])
 
 
@@ -64,7 +66,7 @@ def vessel_state(t_ns, vessel, truth, water_velocity_body, x, frame='odom_ned'):
     v_ned = R @ x[6:9]
     vr = water_velocity_body
     drift = math.atan2(vr[1], vr[0]) if abs(vr[0]) + abs(vr[1]) > 1e-9 else 0.0
-    return _STATE.encode([
+    return Encoded(_STATE, [
         *_stamp(t_ns), frame, vessel, x[0], x[1], x[2], x[3], x[4], x[5] % TWO_PI,
         x[6], x[7], x[8], x[9], x[10], x[11], math.hypot(v_ned[0], v_ned[1]),
         math.sqrt(vr[0] * vr[0] + vr[1] * vr[1] + vr[2] * vr[2]),
@@ -79,13 +81,13 @@ def imu(t_ns, frame_id, meas: m.ImuMeasurement):
         q, cov = frames.enu_quaternion_from_marine(*meas.orientation), \
             _diag(meas.orientation_variance)
     w, a = meas.angular_velocity, meas.linear_acceleration
-    return _IMU.encode([*_stamp(t_ns), frame_id, *q, *cov, w[0], -w[1], -w[2],
+    return Encoded(_IMU, [*_stamp(t_ns), frame_id, *q, *cov, w[0], -w[1], -w[2],
                         *_diag(meas.angular_velocity_variance), a[0], -a[1], -a[2],
                         *_diag(meas.linear_acceleration_variance)])
 
 
 def pressure(t_ns, frame_id, meas: m.PressureMeasurement):
-    return _PRESSURE.encode([*_stamp(t_ns), frame_id, meas.pressure, meas.variance])
+    return Encoded(_PRESSURE, [*_stamp(t_ns), frame_id, meas.pressure, meas.variance])
 
 
 def dvl_twist(t_ns, frame_id, meas: m.VelocityMeasurement):
@@ -93,18 +95,18 @@ def dvl_twist(t_ns, frame_id, meas: m.VelocityMeasurement):
     cov = [0.0] * 36
     cov[0], cov[7], cov[14] = var[0], var[1], var[2]
     cov[21] = cov[28] = cov[35] = -1.0     # angular velocity not measured
-    return _TWIST.encode([*_stamp(t_ns), frame_id, v[0], -v[1], -v[2], 0.0, 0.0, 0.0, *cov])
+    return Encoded(_TWIST, [*_stamp(t_ns), frame_id, v[0], -v[1], -v[2], 0.0, 0.0, 0.0, *cov])
 
 
 def range_msg(t_ns, frame_id, meas: m.RangeMeasurement):
-    return _RANGE.encode([*_stamp(t_ns), frame_id, int(meas.radiation_type),
+    return Encoded(_RANGE, [*_stamp(t_ns), frame_id, int(meas.radiation_type),
                           meas.field_of_view, meas.min_range, meas.max_range, meas.range,
                           meas.variance])
 
 
 def navsatfix(t_ns, frame_id, meas: m.FixMeasurement):
     var = meas.variance_enu
-    return _FIX.encode([*_stamp(t_ns), frame_id, NavSatStatus.STATUS_FIX,
+    return Encoded(_FIX, [*_stamp(t_ns), frame_id, NavSatStatus.STATUS_FIX,
                         NavSatStatus.SERVICE_GPS, meas.latitude, meas.longitude, meas.altitude,
                         *_diag(var), NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN])
 
@@ -112,24 +114,24 @@ def navsatfix(t_ns, frame_id, meas: m.FixMeasurement):
 def wind(t_ns, frame_id, meas: m.WindMeasurement):
     """Apparent wind as the air velocity in the sensor frame (FLU), where the air goes."""
     v = meas.velocity_body
-    return _WIND.encode([*_stamp(t_ns), frame_id, v[0], -v[1], -v[2]])
+    return Encoded(_WIND, [*_stamp(t_ns), frame_id, v[0], -v[1], -v[2]])
 
 
 def transforms(t_ns, items):
     """tf2_msgs/TFMessage of [(parent, child, (x, y, z), (qx, qy, qz, qw))], all stamped t_ns."""
     sec, nsec = _stamp(t_ns)
-    return _TF.encode([[[sec, nsec, parent, child, *xyz, *q] for parent, child, xyz, q in items]])
+    return Encoded(_TF, [[[sec, nsec, parent, child, *xyz, *q] for parent, child, xyz, q in items]])
 
 
 def joint_state(t_ns, positions):
     """sensor_msgs/JointState of [(joint name, position)]: positions only, no frame."""
-    return _JOINTS.encode([*_stamp(t_ns), '', [n for n, _ in positions],
+    return Encoded(_JOINTS, [*_stamp(t_ns), '', [n for n, _ in positions],
                            [p for _, p in positions], [], []])
 
 
 def text(value):
     """std_msgs/String."""
-    return _STRING.encode([value])
+    return Encoded(_STRING, [value])
 
 
 # measurement type -> (ROS message type, converter)

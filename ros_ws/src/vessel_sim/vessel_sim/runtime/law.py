@@ -16,7 +16,6 @@ Inputs are handed over at each tick sorted by (stamp, the order `subscribe` was 
 a `schedule` input (setpoints) is handed over as soon as it is held, whatever its stamp, and the
 law applies it at its stamp (`SetpointSchedule`). Outputs are stamped with the tick time.
 """
-import importlib
 import importlib.metadata
 from dataclasses import dataclass
 
@@ -98,19 +97,20 @@ class Law:
         self.context.log(0, text)
 
 
+LAW_GROUP = 'vessel_sim.laws'     # entry points: executable name = module:Law class
+
+
 def law_class(package, executable):
-    """The Law behind `ros2 run package executable` (its node module's LAW), found through the
-    package's console scripts: scenarios name nodes, the container and the library loop load
-    them (a plugin lookup, as ROS component containers do; no import between packages)."""
-    try:
-        dist = importlib.metadata.distribution(package.replace('_', '-'))
-        entry = next(e for e in dist.entry_points
-                     if e.group == 'console_scripts' and e.name == executable)
-        return getattr(importlib.import_module(entry.value.split(':')[0]), 'LAW')
-    except (importlib.metadata.PackageNotFoundError, StopIteration, AttributeError):
-        raise ParameterError('executable', f'{package}/{executable}',
-                             'an executable of a lockstep law (e.g. '
-                             'vessel_control/station_keeping)') from None
+    """The Law behind `ros2 run package executable`, found through the package's entry points
+    of the group `vessel_sim.laws` (one per executable, named as it): scenarios name nodes, the
+    container and the library loop load them (a plugin lookup, as ROS component containers do;
+    no import between packages, and none of rclpy)."""
+    wanted = package.replace('-', '_')
+    for entry in importlib.metadata.entry_points(group=LAW_GROUP, name=executable):
+        if entry.dist is not None and entry.dist.name.replace('-', '_') == wanted:
+            return entry.load()
+    raise ParameterError('executable', f'{package}/{executable}',
+                         'an executable of a lockstep law (e.g. vessel_control/station_keeping)')
 
 
 class SetpointSchedule:

@@ -29,9 +29,9 @@ from ..models import MODELS
 from ..models.base import ParameterError
 from ..simulation import Simulation
 from . import convert
-from .cdr import serialize
 from .diagnostics import ERROR, OK, WARN, Diagnostics
 from .inbox import CommandInbox
+from .messages import Encoded
 
 MAX_STATE_RATE = 50.0       # [Hz] default rate of odom/state/actuators, at most
 
@@ -98,15 +98,16 @@ def default_state_period(dt):
 class VesselPlant:
     def __init__(self, name, kind, sim, emit, log, state_every, command_timeout_ns=0,
                  frames=None):
-        """`name`: the vessel's namespace ('/rov'); `emit(topic, msg)`: publish (topics
-        relative to the namespace, or absolute); `log(level, text)`; `frames`: its VesselFrames
-        (default: plain names, odom -> base_link broadcast)."""
+        """`name`: the vessel's namespace ('/rov'); `emit(topic, out)`: publish an Encoded
+        message (runtime/messages.py; topics relative to the namespace, or absolute);
+        `log(level, text)`; `frames`: its VesselFrames (default: plain names, odom -> base_link
+        broadcast)."""
         self.name, self.kind, self.sim = name, kind, sim
         self.emit = emit
         self.state_every = state_every
         self.frames = frames or VesselFrames(kind, sim.model.params, sim.sensors)
         self.diag = Diagnostics(f'{name.rstrip("/")}/plant', f'{kind}_plant',
-                                lambda m: self.emit('/diagnostics', serialize(m)), log)
+                                lambda m: self.emit('/diagnostics', Encoded.of(m)), log)
         fields = sim.model.command_fields
         self.inbox = CommandInbox({t: names for t, (_, names, _) in COMMAND_TOPICS.items()
                                    if any(n in fields for n in names)}, fields,
@@ -145,7 +146,7 @@ class VesselPlant:
         prefix = p.text('frame_prefix', name.strip('/') + '/' if shared else '')
         if prefix and not (check_frame('frame_prefix', prefix).endswith('/') and prefix != '/'):
             raise ParameterError('frame_prefix', prefix, "'' or a name ending in /, e.g. rov2/")
-        timeline = yaml_text('command_timeline', p.text('command_timeline', '') or '[]')
+        timeline = yaml_text('command_timeline', p.raw('command_timeline', []) or [])
         env = environment
         if env is None:
             env = yaml_text('environment', p.text('environment', '') or '{}') or {}
@@ -233,11 +234,9 @@ class VesselPlant:
         t_ns = sim.t_ns
         names = sim.due_sensors()
         state_due = sim.k % self.state_every == 0
-        if names or state_due:
-            truth = sim.truth()
-        for name in names:
+        truth = sim.truth() if names or state_due else None
+        for name, meas in sim.sample_sensors(names, truth):
             sensor = sim.sensors[name]
-            meas = sensor.sample(truth, sim.env)
             if sensor.status.startswith('fault:'):
                 kind = sensor.status[6:]
                 self._faulted[name] = kind
@@ -260,7 +259,7 @@ class VesselPlant:
             emit('odom', convert.odometry(t_ns, x, tree.odom, tree.tf_child))
             emit('state', convert.vessel_state(t_ns, self.kind, truth, truth.water_velocity, x,
                                                tree.odom_ned))
-            emit('actuators', serialize(self._actuator_msg(t_ns, actuators)))
+            emit('actuators', Encoded.of(self._actuator_msg(t_ns, actuators)))
             joints = tree.joint_positions(actuators)
             if joints:
                 emit('joint_states', convert.joint_state(t_ns, joints))
@@ -283,7 +282,7 @@ class VesselPlant:
             self.emit(alt, convert.range_msg(t_ns, frame, sensor.altitude_range(meas)))
 
     def static_messages(self):
-        """[(topic, bytes)] published once, before the first step (latched): the static
+        """[(topic, Encoded)] published once, before the first step (latched): the static
         transforms, stamped 0, and the URDF."""
         tree = self.frames
         return [('/tf_static', convert.transforms(0, tree.static_transforms())),

@@ -106,24 +106,16 @@ class SetpointPublisher:
         from ..nodes.common import LATCHED
         from ..nodes.static_participant import StaticParticipant
         from ..runtime.cdr import serialize
-        from ..runtime.convert import fill_message, message_type, time_msg
+        from ..runtime.setpoints import setpoint_messages
         self.participant = StaticParticipant(node)
         events = PublisherEventCallbacks(matched=self.participant.evaluate)
         self.pubs = {}
-        for v in world['vessels']:
-            ns = namespace(v)
-            for i, sp in enumerate(v['setpoints']):
-                path = f'setpoints.{i}' if len(world['vessels']) == 1 else \
-                    f'vessels.{world["vessels"].index(v)}.setpoints.{i}'
-                topic = sp['topic'] if sp['topic'].startswith('/') else f"{ns}/{sp['topic']}"
-                msg_type = message_type(sp['type'])
-                if topic not in self.pubs:
-                    self.pubs[topic] = node.create_publisher(msg_type, topic, LATCHED,
-                                                             event_callbacks=events)
-                msg = fill_message(msg_type(), sp.get('fields') or {}, f'{path}.fields.')
-                msg.header.stamp = time_msg(int(round(float(sp.get('t', 0.0)) * 1e9)))
-                self.pubs[topic].publish(serialize(msg))
-                self.participant.published(topic, self.pubs[topic])
+        for topic, msg_type, msg in setpoint_messages(world):
+            if topic not in self.pubs:
+                self.pubs[topic] = node.create_publisher(msg_type, topic, LATCHED,
+                                                         event_callbacks=events)
+            self.pubs[topic].publish(serialize(msg))
+            self.participant.published(topic, self.pubs[topic])
         for v in world['vessels']:
             self.participant.join(namespace(v))
 
