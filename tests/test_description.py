@@ -28,7 +28,7 @@ def plant(kind, name=None, shared=False, **params):
     """A VesselPlant whose publications are collected in plant.sent [(topic, bytes)]."""
     sent = []
     p = ParamReader({'vessel': kind, **params})
-    out = VesselPlant.from_params(p, name or '/' + kind, lambda t, d: sent.append((t, d)),
+    out = VesselPlant.from_params(p, name or '/' + kind, lambda t, out: sent.append((t, out.data)),
                                   lambda level, text: None, shared=shared)
     p.finish()
     out.sent = sent

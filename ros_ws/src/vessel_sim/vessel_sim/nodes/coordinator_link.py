@@ -16,6 +16,7 @@ class CoordinatorLink:
         `held(topic, lo, hi)`: inputs held stamped in (lo, hi]; `namespace`: where to announce
         ('' : the node's own); `reader_lag_ns`: see Coordinator."""
         self.outputs, self.inputs, self.held = outputs, inputs, held
+        self.local_reads = set()    # outputs a reader in this process takes without DDS
         self.coordinator = Coordinator(node.get_fully_qualified_name(), new_instance(),
                                        list(inputs), list(outputs), period_ns, expected,
                                        reader_lag_ns)
@@ -37,7 +38,8 @@ class CoordinatorLink:
     def ready(self):
         need = self.coordinator.required_matches()
         matched = {t: s.get_publisher_count() for t, s in self.inputs.items()}
-        matched.update({t: p.get_subscription_count() for t, p in self.outputs.items()})
+        matched.update({t: p.get_subscription_count() + (t in self.local_reads)
+                        for t, p in self.outputs.items()})
         return all(matched.get(t, 0) >= n for t, n in need.items())
 
     def evaluate(self):

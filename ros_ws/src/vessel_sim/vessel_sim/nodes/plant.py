@@ -22,6 +22,8 @@ Parameters of the run:
                     lockstep_period the plant waits for a command stamped at the tick
                     (compatibility mode, reported once on /diagnostics)
   lockstep_period   [s] of those waits, and of the polls for other commands
+  record            host a recorder (nodes/recorder.py, its parameters in the params file's
+                    /recorder section) that takes the plant's outputs without DDS
 """
 import gc
 import time
@@ -33,6 +35,7 @@ from rosgraph_msgs.msg import Clock
 
 from ..models.base import ParameterError
 from ..runtime import convert
+from ..runtime.bus import type_name
 from ..runtime.diagnostics import WARN
 from ..runtime.engine import Engine
 from ..runtime.vessel import COMMAND_TOPICS, VesselPlant, yaml_text
@@ -51,8 +54,11 @@ class VesselNode:
     """One vessel's ROS side: publishers, command subscriptions, and the coordinator of its
     namespace (the participants there announce to it)."""
 
-    def __init__(self, node, vessel, grid_ns, expected, clock_pub=None, hold=False):
-        """`hold`: keep what the vessel publishes until `release()` (realtime pacing)."""
+    def __init__(self, node, vessel, grid_ns, expected, clock_pub=None, hold=False,
+                 recorder=None):
+        """`hold`: keep what the vessel publishes until `release()` (realtime pacing);
+        `recorder`: a recorder in this process, handed the outputs directly (all but the
+        /diagnostics that every node publishes, which it subscribes)."""
         self.node, self.vessel = node, vessel
         self.hold, self.held_out = hold, []
         self.pubs = {t: node.create_publisher(typ, t, LATCHED if t in vessel.latched else RELIABLE)
@@ -68,22 +74,36 @@ class VesselNode:
                                     grid_ns, expected, self.held)
         self.coordinator = self.link.coordinator
         self._names = {rel: p.topic_name for rel, p in self.pubs.items()}
+        self._local = {}             # relative topic -> fully qualified, taken by the recorder
+        if recorder is not None:
+            for rel, typ in vessel.topics:
+                name = self._names[rel]
+                if name != '/diagnostics':
+                    recorder.local_topic(name, type_name(typ), self.pubs[rel])
+                    self._local[rel] = name
+            self.link.local_reads = set(self._local.values())
+        self.recorder = recorder
         vessel.emit = self.emit
         # latched, before the first /clock: the recorder holds them before t = 0 (announced)
         for topic, out in vessel.static_messages():
-            self.pubs[topic].publish(out.data)
+            self._publish(topic, out.data)
             self.link.count(self._names[topic])
 
     def emit(self, topic, out):
         if self.hold:
-            self.held_out.append((self.pubs[topic], out.data))
+            self.held_out.append((topic, out.data))
         else:
-            self.pubs[topic].publish(out.data)
+            self._publish(topic, out.data)
         self.link.count(self._names[topic])
 
+    def _publish(self, topic, data):
+        self.pubs[topic].publish(data)
+        if topic in self._local:
+            self.recorder.write_local(self._local[topic], data)
+
     def release(self):
-        for pub, msg in self.held_out:
-            pub.publish(msg)
+        for topic, data in self.held_out:
+            self._publish(topic, data)
         self.held_out = []
 
     def held(self, topic, lo_ns, hi_ns):
@@ -105,6 +125,7 @@ class Plant:
         self.startup_timeout = p.number('startup_timeout', 30.0, low=0.0)
         compat = [t.strip() for t in p.text('lockstep_topics', '').split(',') if t.strip()]
         period = p.number('lockstep_period', 0.1, low=0.0, low_open=True)
+        record = p.flag('record', False)
         self.clock_pub = root.create_publisher(Clock, '/clock', CLOCK_QOS)
         self.nodes = []
         if not names:
@@ -124,6 +145,11 @@ class Plant:
                                                              shared=len(names) > 1)))
                 vp.finish()
         p.finish()
+        self.recorder = None
+        if record:          # its parameters: the params file's /recorder section
+            from .recorder import Recorder
+            self.recorder = Recorder()
+            self.recorder.local_topic('/clock', type_name(Clock), self.clock_pub)
         self.world = World([v for _, v in plants])
         grid = self.world.grid_ns
         self.period_every = max(1, int(round(period * 1e9 / grid)))
@@ -132,7 +158,7 @@ class Plant:
             mine = [n for n in expected if n.startswith(ns + '/') or n.count('/') == 1]
             self.nodes.append(VesselNode(node, vessel, grid, mine,
                                          self.clock_pub if i == 0 else None,
-                                         hold=self.mode == 'realtime'))
+                                         hold=self.mode == 'realtime', recorder=self.recorder))
         self.outside = self._outside(compat)
         self.barrier = Barrier([vn.link for vn in self.nodes], self.lockstep_timeout,
                                self._report, nudge=self._publish_clock)
@@ -172,7 +198,11 @@ class Plant:
         vn.vessel.diag.report('lockstep timeout', text, WARN, t_ns)
 
     def _publish_clock(self, t_ns):
-        self.clock_pub.publish(convert.clock(t_ns).data)
+        data = convert.clock(t_ns).data
+        self.clock_pub.publish(data)
+        if self.recorder is not None:
+            self.recorder.write_local('/clock', data)
+            self.recorder.maybe_flush()
 
     # -- stepping --------------------------------------------------------------------------------
     def spin(self):
@@ -181,6 +211,8 @@ class Plant:
             executor.add_node(vn.node)
         if self.root not in [vn.node for vn in self.nodes]:
             executor.add_node(self.root)
+        if self.recorder is not None:
+            executor.add_node(self.recorder)
         self.executor = executor
         self.barrier.start(executor, self.startup_timeout, self.root.get_logger().warning)
         # What start-up built lives to the end: out of the collector's way, so that its full
@@ -230,7 +262,14 @@ class Plant:
         for vn in self.nodes:
             vn.release()
 
+    def close(self):
+        """Finalise the bag of a recorder in this process."""
+        if self.recorder is not None:
+            self.recorder.close()
+
     def destroy_node(self):
+        if self.recorder is not None:
+            self.recorder.destroy_node()
         for vn in self.nodes:
             if vn.node is not self.root:
                 vn.node.destroy_node()
@@ -238,4 +277,5 @@ class Plant:
 
 
 def main(args=None):
-    run_node(Plant, args=args, spin=lambda plant: plant.spin())
+    from ..bag.writer import BagError
+    run_node(Plant, args=args, spin=lambda plant: plant.spin(), errors={BagError: 1})

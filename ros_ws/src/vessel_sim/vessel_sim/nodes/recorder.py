@@ -18,11 +18,16 @@ With `lockstep`, the recorder takes part in the lockstep start-up handshake of t
 given (docs/lockstep.md): the plant starts only once the recorder has subscribed, and is matched
 to, every topic the participants publish, so a lockstep run is recorded from t = 0; and the run
 ends only once the recorder has announced that it holds every message announced over it.
+In the plant's process (the plant's `record` parameter, scripts/run), the recorder takes the
+plant's own outputs as the bytes the plant publishes (`local_topic`, `write_local`), without a
+DDS delivery, and subscribes only to what others publish (controllers, setpoints, and
+/diagnostics, which every node publishes).
 The bag logic (schemas, QoS YAML, metadata, chunk policy) is in vessel_sim.bag.
 """
 import importlib
 import re
 import sys
+import time
 
 from rclpy.clock import Clock as RosClock, ClockType
 from rclpy.event_handler import SubscriptionEventCallbacks
@@ -91,6 +96,7 @@ class Recorder(Node):
         self.failed = None
         self.clock_ns = 0
         self.subs = {}           # topic -> (subscription, type, qos key)
+        self.local = {}          # topic -> stamp reader: published in this process
         self.skipped = set()
         self.participant = None
         if lockstep:
@@ -102,6 +108,8 @@ class Recorder(Node):
             self._subscribe(name, type_name, None)
         steady = RosClock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(period, self.discover, clock=steady)
+        self.flush_period = flush_period
+        self._flushed = time.monotonic()
         self.create_timer(flush_period, self._flush, clock=steady)
         # until the lockstep start-up handshake is done, look for the participants' topics often
         self._fast = self.create_timer(0.02, self.discover, clock=steady) if lockstep else None
@@ -111,6 +119,7 @@ class Recorder(Node):
     def _flush(self):
         """The open chunk to disk at least every flush_period of wall time: a kill -9 loses no
         more than that, however fast or slow the run goes."""
+        self._flushed = time.monotonic()
         if self.failed is None and not self.writer.closed:
             try:
                 self.writer.flush()
@@ -118,8 +127,36 @@ class Recorder(Node):
                 self.failed = err
                 raise
 
+    def maybe_flush(self):
+        """Flush if flush_period has passed (the plant hosting the recorder calls it as it
+        steps: its executor runs the flush timer only while it waits)."""
+        if time.monotonic() - self._flushed >= self.flush_period:
+            self._flush()
+
     def _all_subscribed(self):
-        return all(t in self.subs for t in self.participant.known_outputs() if self.selected(t))
+        return all(t in self.subs or t in self.local for t in self.participant.known_outputs()
+                   if self.selected(t))
+
+    # -- what the hosting process publishes ------------------------------------------------------
+    def local_topic(self, name, type_name, publisher):
+        """A topic published by this process (`publisher`), handed over by `write_local`
+        instead of subscribed."""
+        record = self.selected(name)
+        if not record and name != '/clock':      # /clock: for the log time of headerless ones
+            return False
+        self.local[name] = (stamp_reader(type_name), record)
+        old = self.subs.pop(name, None)
+        if old is not None:
+            self.destroy_subscription(old[0])
+        if record:
+            full_definition(type_name)
+            self.writer.add_topic(name, type_name, [from_rclpy(publisher.qos_profile)])
+            if self.participant is not None:
+                self.participant.read_local(name)
+
+    def write_local(self, name, data):
+        read_stamp, record = self.local[name]
+        self._record(name, read_stamp, data, record)
 
     def _lockstep_evaluate(self, _info=None):
         """Tell the participants whether every topic they publish is subscribed and matched."""
@@ -152,7 +189,7 @@ class Recorder(Node):
             if self.participant is not None and name.endswith('/' + LOCKSTEP_TOPIC):
                 self.participant.join(name[:-len(LOCKSTEP_TOPIC) - 1] or '/')
                 continue
-            if not (self.selected(name) or name == '/clock') or not types:
+            if not (self.selected(name) or name == '/clock') or not types or name in self.local:
                 continue
             pubs = self.get_publishers_info_by_topic(name)
             if not pubs:
@@ -200,8 +237,6 @@ class Recorder(Node):
         old = self.subs.pop(name, None)
         if old is not None:
             self.destroy_subscription(old[0])
-        is_clock = name == '/clock'
-        counted = self.participant is not None and record
 
         def on_message(data):
             handle(data)
@@ -214,25 +249,7 @@ class Recorder(Node):
                 handle(data)
 
         def handle(data):
-            if self.failed is not None:
-                return
-            t_ns = read_stamp(data) if read_stamp else None
-            if is_clock and t_ns is not None:
-                self.clock_ns = t_ns
-            if not record:
-                return
-            try:
-                if name not in self.writer.by_name:
-                    # channel registered on the first message, with the QoS offered by then
-                    offered = [from_rclpy(p.qos_profile)
-                               for p in self.get_publishers_info_by_topic(name)]
-                    self.writer.add_topic(name, type_name, offered)
-                self.writer.write(name, self.clock_ns if t_ns is None else t_ns, data)
-            except BagError as err:
-                self.failed = err
-                raise
-            if counted:
-                self.participant.on_message(name)
+            self._record(name, read_stamp, data, record, type_name)
 
         sub_qos = qos or QoSProfile(depth=MIN_DEPTH, reliability=ReliabilityPolicy.RELIABLE,
                                     durability=DurabilityPolicy.VOLATILE,
@@ -246,6 +263,29 @@ class Recorder(Node):
             self.participant.read(name, sub)
         if record:
             self.get_logger().info(f'recording {name} ({type_name})')
+
+    def _record(self, name, read_stamp, data, record, type_name=None):
+        """One message of `name`: its log time, into the bag (a subscribed topic's channel is
+        registered on its first message, with the QoS offered by then), counted for the
+        lockstep barrier."""
+        if self.failed is not None:
+            return
+        t_ns = read_stamp(data) if read_stamp else None
+        if name == '/clock' and t_ns is not None:
+            self.clock_ns = t_ns
+        if not record:
+            return
+        try:
+            if name not in self.writer.by_name:
+                offered = [from_rclpy(p.qos_profile)
+                           for p in self.get_publishers_info_by_topic(name)]
+                self.writer.add_topic(name, type_name, offered)
+            self.writer.write(name, self.clock_ns if t_ns is None else t_ns, data)
+        except BagError as err:
+            self.failed = err
+            raise
+        if self.participant is not None:
+            self.participant.on_message(name)
 
     def close(self):
         """Finalise the bag (chunks, summary, metadata.yaml). Not after a write failure."""

@@ -57,6 +57,12 @@ class StaticParticipant:
         self.inputs[topic] = subscription
         self.received.setdefault(topic, 0)
 
+    def read_local(self, topic):
+        """An input published in this process and handed over directly (no subscription to
+        match)."""
+        self.inputs.pop(topic, None)
+        self.received.setdefault(topic, 0)
+
     def on_message(self, topic):
         """A message of input `topic` arrived."""
         self.received[topic] += 1
@@ -80,9 +86,9 @@ class StaticParticipant:
         if a.stamp_ns >= 0:
             self.ledger.prune(a.stamp_ns)       # only the totals are needed here
             self._before_start &= not a.coordinator
-        if a.coordinator and a.final and self.inputs and self.final_ns < 0:
+        if a.coordinator and a.final and self.received and self.final_ns < 0:
             self._final_pending = True
-        elif a.coordinator and self.inputs and self.final_ns < 0 and \
+        elif a.coordinator and self.received and self.final_ns < 0 and \
                 a.stamp_ns >= self.progress_ns + READER_REPORT_TICKS * a.period_ns:
             self._report_progress()
         if self._final_pending:
@@ -125,7 +131,7 @@ class StaticParticipant:
     def evaluate(self, _info=None):
         """Announce again (in every namespace) when readiness or what we know changed (also a
         matched-event callback)."""
-        state = (self.ready(), tuple(sorted(self.ledger.latest)), tuple(sorted(self.inputs)),
+        state = (self.ready(), tuple(sorted(self.ledger.latest)), tuple(sorted(self.received)),
                  tuple((t, n) for t, (_, n) in sorted(self.outputs.items())))
         if state != self._announced:
             self._announced = state

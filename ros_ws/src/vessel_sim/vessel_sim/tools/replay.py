@@ -112,13 +112,13 @@ def replay_plant(a):
     failed = []
     progress = Progress(w['duration'], 'replayed')
     try:
-        graph.start('recorder', 'vessel_sim', 'recorder', recorder_args(out, [ns]))
         feed = Participant(ReplayCommands, namespace=ns, parameters={
             'bag': src_bag, 'namespace': ns, 'rate': float(w['control_rate'])})
         executor.add_node(feed)
         watch_ticks(feed, [ns], progress)
         params = write_plant_params(w, os.path.join(out, 'logs', 'plant_params.yaml'),
-                                    [f'{ns}/replay_commands', '/recorder'])
+                                    [f'{ns}/replay_commands', '/recorder'],
+                                    bag=os.path.join(out, 'bag'))
         plant = graph.start('plant', 'vessel_sim', 'plant', ['--ros-args', '--params-file', params])
         _until_done(graph, plant, executor)
         failed = graph.failed()

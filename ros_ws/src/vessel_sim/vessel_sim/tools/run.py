@@ -3,8 +3,9 @@
     scripts/run [SCENARIO] [--out DIR] [--set key=value ...] [--library] [--external-nodes]
         [--list]
 
-Processes, each started as `ros2 run` would (tools/ros2run.py): the recorder, the scenario's
-controllers, then the plant with every vessel of the world. This process publishes the
+Processes, each started as `ros2 run` would (tools/ros2run.py): the plant with every vessel of
+the world and the recorder (in the plant's process, taking its outputs without DDS), and the
+scenario's controllers (one container). This process publishes the
 scenario's setpoints (transient local, stamped with their activation time) and takes part in the
 lockstep start-up as their publisher; the plant starts once every participant is ready
 (docs/lockstep.md) and runs its duration; then the others are stopped with SIGINT and the
@@ -125,13 +126,18 @@ def participants(world):
     return names + ['/recorder', '/' + RUNNER]
 
 
-def write_plant_params(world, path, expected=None):
+def write_plant_params(world, path, expected=None, bag=None):
     """The plant's params file: the world node's section and one per vessel node; `expected`:
-    the participants to wait for (default: the scenario's nodes, the recorder, the runner)."""
+    the participants to wait for (default: the scenario's nodes, the recorder, the runner);
+    `bag`: record everything there, by a recorder in the plant's process (its section)."""
     expected = participants(world) if expected is None else expected
     sections = {'/plant': {'ros__parameters': world_parameters(world, expected)}}
     for v in world['vessels']:
         sections[f'{namespace(v)}/plant'] = {'ros__parameters': vessel_parameters(v)}
+    if bag is not None:
+        sections['/plant']['ros__parameters']['record'] = True
+        sections['/recorder'] = {'ros__parameters': recorder_parameters(
+            bag, [namespace(v) for v in world['vessels']])}
     with open(path, 'w') as f:
         yaml.safe_dump(sections, f, sort_keys=False)
     return path
@@ -153,10 +159,14 @@ def write_container_params(world, path):
     return path
 
 
+def recorder_parameters(bag, namespaces):
+    """The recorder of a run: everything, into `bag`, in the lockstep start-up."""
+    return {'output': bag, 'all': True, 'lockstep': True, 'lockstep_namespaces': list(namespaces)}
+
+
 def recorder_args(out_dir, namespaces):
-    """The recorder of a run: everything, into out_dir/bag, in the lockstep start-up."""
-    return ros_args('/', {'output': os.path.join(out_dir, 'bag'), 'all': True, 'lockstep': True,
-                          'lockstep_namespaces': list(namespaces)})
+    """A recorder process's arguments (the player's runs: no plant to host it)."""
+    return ros_args('/', recorder_parameters(os.path.join(out_dir, 'bag'), namespaces))
 
 
 def run(world, out_dir, external_nodes=False):
@@ -177,9 +187,9 @@ def run(world, out_dir, external_nodes=False):
     try:
         namespaces = [namespace(v) for v in world['vessels']]
         # the plant first: it takes the longest to start (the models); it waits for the others
-        params = write_plant_params(world, os.path.join(out_dir, 'logs', 'plant_params.yaml'))
+        params = write_plant_params(world, os.path.join(out_dir, 'logs', 'plant_params.yaml'),
+                                    bag=os.path.join(out_dir, 'bag'))
         plant = graph.start('plant', 'vessel_sim', 'plant', ['--ros-args', '--params-file', params])
-        graph.start('recorder', 'vessel_sim', 'recorder', recorder_args(out_dir, namespaces))
         if any(v['nodes'] for v in world['vessels']) and not external_nodes:
             params = write_container_params(world, os.path.join(out_dir, 'logs',
                                                                 'controllers_params.yaml'))
