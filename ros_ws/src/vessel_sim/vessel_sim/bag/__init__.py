@@ -1,2 +1,3 @@
 """rosbag2-conformant MCAP bags without ROS: schema texts, QoS and metadata YAML, the chunked
-writer the recorder node drives, and a tolerant reader/decoder (`read_series`)."""
+writer the recorder node drives, a tolerant reader, and time series decoded from CDR straight
+into numpy columns (`columns.Columns`, `series.read_series`)."""

@@ -8,8 +8,9 @@ So a message's layout depends only on its length and on the lengths of its strin
 sequences. `Walker(fielddefs, type_name)` compiles two functions from the definition (rosbags'
 parsed `fielddefs`, built from the bag's own schema text):
 
-    walker.key(data)     -> (len(data), each string and sequence length in order): equal keys,
-                            identical layouts. This runs for every message and reads nothing else.
+    walker.key(data)     -> (len(data), the encapsulation's byte order, each string and sequence
+                            length in order): equal keys, identical layouts. This runs for every
+                            message and reads nothing else.
     walker.leaves(data)  -> [(name, numpy dtype, byte offset in data)] of every numeric leaf, named
                             as read_series names them ('orientation.x', 'orientation_covariance.3',
                             'status.0.level'), and (name, 'c', float64 bytes) for the type's
@@ -215,7 +216,7 @@ class Walker:
     def _compile(self, leaves):
         src = _Source(leaves)
         _emit(src, self.ops, 1, '')
-        head = ['def walk(d):', '    p = 0', '    k = [len(d)]']
+        head = ['def walk(d):', '    p = 0', '    k = [len(d), d[1]]']     # d[1]: byte order
         if leaves:
             head.append('    out = []')
         tail = ['    return out, p' if leaves else '    return tuple(k)']

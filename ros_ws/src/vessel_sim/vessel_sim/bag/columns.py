@@ -198,7 +198,7 @@ class Topic:
     def add(self, log_ns, data):
         try:
             key = self.key(data)
-        except (struct.error, LayoutError) as err:
+        except (struct.error, IndexError, LayoutError) as err:
             raise LayoutError(f'{self.name}: a message of {len(data)} bytes does not fit '
                               f'{self.type} ({err})') from None
         layout = self.layouts.get(key)
