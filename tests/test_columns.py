@@ -178,6 +178,7 @@ uint16 u16
 int64 i64
 uint64 u64
 float32 f32
+float64 t
 string text
 float32[3] f3
 string[2] names
@@ -212,7 +213,7 @@ def kinds():
                 frame_id='f' * int(rng.integers(0, 9))),
             flag=bool(k % 2), b=int(rng.integers(-128, 128)), c=int(rng.integers(0, 256)),
             i8=-3, i16=int(rng.integers(-30000, 30000)), u16=65535, i64=-(2**62) - k,
-            u64=2**64 - 1 - k, f32=float(np.float32(rng.normal())), text='t' * (k % 7),
+            u64=2**64 - 1 - k, f32=float(np.float32(rng.normal())), t=-1.0 * k, text='t' * (k % 7),
             f3=rng.normal(size=3).astype(np.float32), names=['a' * (k % 3), 'bc'],
             flags=rng.integers(0, 2, size=n).astype(bool),
             shorts=rng.integers(-5, 5, size=(k % 5)).astype(np.int16),
@@ -242,6 +243,7 @@ def test_every_kind_of_field_varying_lengths_and_out_of_order_stamps(kinds, batc
     s = got['/kinds']
     assert np.isnan(s['doubles.2']).any() and not np.isnan(s['doubles.2']).all()
     assert 'LEVEL' in s and 'NAME' not in s and 'text' not in s
+    assert (s['t'] <= 0).all()        # a field named t stands for the time, as it always has
     assert columns.held('/kinds')['u16'] == 1 and columns.held('/kinds')['GAIN'] == 1
 
 

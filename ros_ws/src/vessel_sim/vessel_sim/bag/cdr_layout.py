@@ -129,78 +129,74 @@ def _run_advance(dtypes_counts):
 def _emit(src, ops, indent, prefix):
     """Append the walk of `ops` at position `p` (payload offset) to src; `prefix` is the f-string
     text that names the leaves (with the loop indices of enclosing sequences)."""
-    run = []
+    run = []            # key mode: the primitives since the last string or sequence
 
-    def flush_run():
-        if run and not src.leaves:
+    def end_run():
+        if run:
             src.line(indent, f'p += {src.table(_run_advance(run))}[p & 7]')
-        run.clear()
+            run.clear()
 
-    def align(size):
+    def align(ind, size):
         if size > 1:
-            src.line(indent, f'p = (p + {size - 1}) & -{size}')
+            src.line(ind, f'p = (p + {size - 1}) & -{size}')
 
-    def length(var):
-        align(4)
-        src.line(indent, f'{var} = U(d, p + 4)[0]')
-        src.line(indent, 'p += 4')
-        src.line(indent, f'k.append({var})')
+    def length(ind, var, sequence):
+        align(ind, 4)
+        src.line(ind, f'{var} = U(d, p + 4)[0]')
+        if sequence:       # a damaged count must not make a walk of billions of elements
+            src.line(ind, f'if {var} > len(d):')
+            src.line(ind + 1, "raise LayoutError(f'sequence length {" + var + "} at byte {p} "
+                              "exceeds the message')")
+        src.line(ind, 'p += 4')
+        src.line(ind, f'k.append({var})')
 
-    def string():
-        length('n')
-        src.line(indent, 'p += n')
+    def string(ind):
+        length(ind, 'n', False)
+        src.line(ind, 'p += n')
 
     for op in ops:
         kind = op[0]
         if kind == 'c':
             if src.leaves:
                 src.line(indent, f"out.append((f'{prefix}{op[2]}', 'c', {src.table(op[1])}))")
-            continue
-        if kind in ('p', 'a'):
+        elif kind in ('p', 'a'):
             dtype, count, name = (op[1], 1, op[2]) if kind == 'p' else op[1:]
-            if src.leaves:
-                size = SIZE[dtype]
-                align(size)
-                if kind == 'p':
-                    src.line(indent, f"out.append((f'{prefix}{name}', '{dtype}', p + 4))")
-                else:
-                    src.line(indent, f"out.extend((f'{prefix}{name}.{{j}}', '{dtype}', "
-                                     f"p + 4 + {size} * j) for j in range({count}))")
-                src.line(indent, f'p += {size * count}')
-            else:
+            if not src.leaves:
                 run.append((dtype, count))
-            continue
-        flush_run()
-        if kind == 's':
-            string()
-        elif kind == 'q':
-            dtype, name = op[1:]
+                continue
             size = SIZE[dtype]
-            length('n')
-            src.line(indent, 'if n:')
-            if size > 1:
-                src.line(indent + 1, f'p = (p + {size - 1}) & -{size}')
-            if src.leaves:
-                src.line(indent + 1, f"out.extend((f'{prefix}{name}.{{j}}', '{dtype}', "
-                                     f"p + 4 + {size} * j) for j in range(n))")
-            src.line(indent + 1, f'p += {size} * n')
-        else:
-            src.depth += 1
-            i = f'i{src.depth}'
-            length(f'n{i}')
-            src.line(indent, f'if n{i} > len(d):')
-            src.line(indent + 1, "raise LayoutError(f'sequence length {n" + i + "} at byte "
-                                 "{p} exceeds the message')")
-            src.line(indent, f'for {i} in range(n{i}):')
-            if kind == 'qs':
-                indent += 1
-                string()
-                indent -= 1
+            align(indent, size)
+            if kind == 'p':
+                src.line(indent, f"out.append((f'{prefix}{name}', '{dtype}', p + 4))")
             else:
-                src.line(indent + 1, 'pass')
-                _emit(src, op[1], indent + 1, f'{prefix}{op[2]}.{{{i}}}.')
-            src.depth -= 1
-    flush_run()
+                src.line(indent, f"out.extend((f'{prefix}{name}.{{j}}', '{dtype}', "
+                                 f"p + 4 + {size} * j) for j in range({count}))")
+            src.line(indent, f'p += {size * count}')
+        else:
+            end_run()
+            if kind == 's':
+                string(indent)
+            elif kind == 'q':
+                dtype, name = op[1:]
+                size = SIZE[dtype]
+                length(indent, 'n', True)
+                src.line(indent, 'if n:')
+                align(indent + 1, size)
+                if src.leaves:
+                    src.line(indent + 1, f"out.extend((f'{prefix}{name}.{{j}}', '{dtype}', "
+                                         f"p + 4 + {size} * j) for j in range(n))")
+                src.line(indent + 1, f'p += {size} * n')
+            else:
+                src.depth += 1
+                i = f'i{src.depth}'
+                length(indent, f'n{i}', True)
+                src.line(indent, f'for {i} in range(n{i}):')
+                if kind == 'qs':
+                    string(indent + 1)
+                else:
+                    _emit(src, op[1], indent + 1, f'{prefix}{op[2]}.{{{i}}}.')
+                src.depth -= 1
+    end_run()
 
 
 class Walker:
@@ -209,7 +205,6 @@ class Walker:
     def __init__(self, fielddefs, type_name):
         self.type_name = type_name
         self.ops = _ops(fielddefs, type_name)
-        self.static = not any(op[0] in ('s', 'q', 'qs', 'qm') for op in self.ops)
         self.key = self._compile(leaves=False)
         self._leaves = self._compile(leaves=True)
 

@@ -344,25 +344,26 @@ class Topic:
 
 class Series(Mapping):
     """One topic's series: 't' and each field as float64 arrays, made when read (a field held
-    once is materialised with np.full); iteration gives 't' then the fields in order."""
+    once is materialised with np.full); iteration gives 't' then the fields in order. A field
+    named 't' stands for 't', as it always has in read_series."""
 
     def __init__(self, n, t, order, parts):
-        self._n, self._t, self._order, self._parts = n, t, order, parts
+        self._n, self._order = n, order
+        self._parts = {'t': t, **parts}
 
     def __getitem__(self, key):
-        if key == 't':
-            return self._t
-        return materialize(self._parts[key], self._n, self._order)
+        part = self._parts[key]
+        return part if isinstance(part, np.ndarray) else \
+            materialize(part, self._n, self._order)
 
     def __contains__(self, key):
-        return key == 't' or key in self._parts
+        return key in self._parts
 
     def __iter__(self):
-        yield 't'
-        yield from self._parts
+        return iter(self._parts)
 
     def __len__(self):
-        return 1 + len(self._parts)
+        return len(self._parts)
 
     def __repr__(self):
         return f'Series({self._n} rows: {", ".join(self)})'
