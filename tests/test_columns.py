@@ -313,6 +313,11 @@ def test_bad_input_is_one_line_naming_the_topic():
         columns.add('/nope', 0, b'')
     with pytest.raises(LayoutError, match='/r: .*4 bytes'):
         columns.add('/r', 0, b'\x00\x01\x00\x00')
+    assert columns.series() == {}         # what failed left nothing
+    columns.add_topic('/w', 'test_msgs/msg/Wide', 'wstring w\nint32 x')   # laid out when used
+    assert columns.series() == {}
+    with pytest.raises(LayoutError, match='/w: w: type test_msgs/msg/wstring is not in the'):
+        columns.add('/w', 0, b'\x00\x01\x00\x00' + bytes(12))
     good = bytes(JAZZY.serialize_cdr(JAZZY.types['sensor_msgs/msg/Range'](
         header=JAZZY.types['std_msgs/msg/Header'](
             stamp=JAZZY.types['builtin_interfaces/msg/Time'](sec=1, nanosec=2), frame_id='s'),

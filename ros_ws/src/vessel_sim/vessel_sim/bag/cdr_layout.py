@@ -57,6 +57,9 @@ def _ops(fielddefs, type_name, prefix=''):
     ('qs',) of strings, ('qm', ops, name) of messages (ops named relative to an element), then
     ('c', float64 bytes, name) for each numeric constant of the type (rosbags' message objects
     carry them as fields, so read_series has always listed them)."""
+    if type_name not in fielddefs:
+        raise LayoutError(f'{prefix.rstrip(".") or "message"}: type {type_name} is not in the '
+                          'definition')
     consts, fields = fielddefs[type_name]
     out = []
     for name, (node, detail) in fields:

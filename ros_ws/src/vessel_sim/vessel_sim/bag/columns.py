@@ -160,15 +160,14 @@ def _compiled(type_name, definition, encoding):
     """(Walker, whether the type has a header stamp) of a type (parsing a definition is slow:
     topics of one type share it)."""
     defs = typestore(type_name, definition, encoding).fielddefs
-    if type_name not in defs:
-        raise LayoutError(f'type {type_name} is not in its definition')
+    walker = Walker(defs, type_name)
     stamp = None
     header = dict(defs[type_name][1]).get('header')
     if header is not None and header[1] in defs:
         stamp = dict(defs[header[1]][1]).get('stamp')
     stamped = stamp is not None and stamp[1] in defs and \
         {'sec', 'nanosec'} <= set(dict(defs[stamp[1]][1]))
-    return Walker(defs, type_name), stamped
+    return walker, stamped
 
 
 class Topic:
@@ -374,22 +373,25 @@ class Columns:
     per topic; `series()` at any time."""
 
     def __init__(self):
-        self._topics = {}
-        self._add = {}          # name -> its add (the first message's records the order first)
-        self._seen = []         # topics in the order of their first message
+        self._types = {}        # name -> type, of every declared topic
+        self._topics = {}       # name -> Topic, of the topics that have a message, in order
+        self._add = {}          # name -> its add (the first message's makes the Topic first)
 
     def add_topic(self, name, type_name, definition, encoding='ros2msg'):
         """Declare a topic: its type (pkg/msg/Type) and schema text (ros2msg with its
-        dependencies; '' looks up the installed definition). Again with the same type: no-op."""
-        known = self._topics.get(name)
+        dependencies; '' looks up the installed definition). Again with the same type: no-op.
+        The definition is laid out at the topic's first message (a bag's topic that has none
+        is never parsed)."""
+        known = self._types.get(name)
         if known is not None:
-            if known.type != type_name:
-                raise ValueError(f'{name}: added as {known.type}, now as {type_name}')
+            if known != type_name:
+                raise ValueError(f'{name}: added as {known}, now as {type_name}')
             return
-        topic = self._topics[name] = Topic(name, type_name, definition, encoding)
+        self._types[name] = type_name
 
         def first(log_ns, data):
-            self._seen.append(name)
+            topic = Topic(name, type_name, definition, encoding)
+            self._topics[name] = topic
             self._add[name] = topic.add
             topic.add(log_ns, data)
         self._add[name] = first
@@ -406,8 +408,8 @@ class Columns:
     def series(self, topics=None):
         """{topic: Series} of every (or the listed) topic that has a message, in the order of
         their first message."""
-        return {name: self._topics[name].series() for name in self._seen
-                if topics is None or name in topics}
+        return {name: topic.series() for name, topic in self._topics.items()
+                if (topics is None or name in topics) and topic.rows + topic.pending}
 
     def held(self, topic):
         """{field: number of values stored} (1 for a field held once)."""
