@@ -1,7 +1,8 @@
 """A campaign on a local Dask cluster (scripts/campaign): every case ends with a row, a failed
 case with the tail of its log, even when a worker is killed in mid-campaign (the scheduler gives
-its case to another worker and the guard takes the case's processes with the worker); a rerun
-skips what is done."""
+its case to another worker: a library case runs inside the worker's process); a rerun skips what
+is done."""
+import glob
 import os
 import signal
 import subprocess
@@ -18,19 +19,19 @@ def campaign(args, env, out):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-def guards():
-    """{pid: parent pid} of the running case guards."""
-    out = {}
-    for pid in filter(str.isdigit, os.listdir('/proc')):
+def running_cases(out):
+    """{worker pid: case} of the library cases under way, from the first line of each case's
+    log ('case KEY in process PID on HOST'; the log goes when its case ends)."""
+    found = {}
+    for path in glob.glob(str(out / 'runs' / '*' / 'logs' / 'case.log')):
         try:
-            with open(f'/proc/{pid}/cmdline', 'rb') as f:
-                cmd = f.read().split(b'\0')
-            if b'vessel_sim.campaign.guard' in cmd:
-                with open(f'/proc/{pid}/stat') as f:
-                    out[int(pid)] = int(f.read().rsplit(')', 1)[1].split()[1])
+            with open(path) as f:
+                words = f.readline().split()
         except OSError:
-            pass
-    return out
+            continue
+        if len(words) >= 5 and words[0] == 'case':
+            found[int(words[4])] = words[1]
+    return found
 
 
 def test_every_case_ends_with_a_row_when_a_worker_is_killed(tmp_path):
@@ -41,20 +42,15 @@ def test_every_case_ends_with_a_row_when_a_worker_is_killed(tmp_path):
     deadline = time.monotonic() + 120
     killed = None
     while killed is None and time.monotonic() < deadline and proc.poll() is None:
-        running = guards()
+        running = running_cases(out)
         if running:
-            guard, worker = next(iter(running.items()))
-            os.kill(worker, signal.SIGKILL)          # the worker dies in mid-case
-            killed = guard
+            killed = next(iter(running))
+            os.kill(killed, signal.SIGKILL)          # the worker dies in mid-case
         time.sleep(0.05)
     assert killed is not None, 'no case seen running'
     stdout, stderr = proc.communicate(timeout=300)
     assert proc.returncode == 0, stderr[-2000:]
-    for _ in range(50):                               # its case's processes went with it
-        if not os.path.exists(f'/proc/{killed}'):
-            break
-        time.sleep(0.1)
-    assert not os.path.exists(f'/proc/{killed}')
+    assert not os.path.exists(f'/proc/{killed}')     # its worker is gone, and was replaced
     rows = pd.read_csv(out / 'results.csv')
     assert len(rows) == 12 and rows['case'].is_unique
     good = rows[rows['model.inertia_sway'] == 130.0]

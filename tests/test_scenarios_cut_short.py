@@ -25,8 +25,8 @@ NOT_REACHED = {
 @pytest.mark.parametrize('name', sorted(list_scenarios()))
 def test_a_run_cut_short_writes_its_summary(name, tmp_path):
     world = load_scenario(name, [f'duration={CUT}'])
-    bag, wall = run_library(world, str(tmp_path))
-    summarise(world, bag, str(tmp_path), wall)
+    series, wall = run_library(world, str(tmp_path), show_progress=False)
+    summarise(world, series, str(tmp_path), wall)
     summary = json.loads((tmp_path / 'summary.json').read_text())
     assert summary['duration_s'] == CUT
     for v in world['vessels']:

@@ -13,7 +13,7 @@ import time
 import yaml
 
 from ..scenario import load_scenario, to_file
-from .runner import run_case
+from .runner import case_log, run_case
 
 
 def git_commit(root):
@@ -91,10 +91,10 @@ def run_many(campaigns, root, workers=None, scheduler=None, progress=None):
             i, out_dir, job = futures[future]
             try:
                 row = future.result()
-            except Exception as e:           # the task itself failed (a worker lost twice...)
+            except Exception as e:           # the task itself failed (its workers died...)
                 row = {'case': job['case'], 'seed': job['seed'], **job['parameters'],
                        'commit': commit, 'status': 'failed', 'wall_s': None,
-                       'log_tail': f'{type(e).__name__}: {e}'}
+                       'log_tail': f'{type(e).__name__}: {e}\n{case_log(job["run_dir"])}'}
             row['scenario_hash'] = job['scenario_hash']
             with open(os.path.join(out_dir, 'cases', f"{job['case']}.json"), 'w') as f:
                 json.dump(row, f, indent=1, sort_keys=True, allow_nan=True)

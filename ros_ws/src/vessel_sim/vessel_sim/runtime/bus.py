@@ -12,6 +12,18 @@ def type_name(cls):
     return f'{cls.__module__.split(".")[0]}/msg/{cls.__name__}'
 
 
+class ColumnsSink:
+    """A run's measures: every message into numpy columns (bag/columns.py), per topic and
+    field, read back by `columns.series()` without the bag."""
+
+    def __init__(self, columns):
+        self.columns = columns
+        self.write = columns.add
+
+    def add_topic(self, name, type_name, qos):
+        self.columns.add_topic(name, type_name, '')      # the installed definition
+
+
 class MemoryBus:
     def __init__(self, sinks=()):
         self.sinks = list(sinks)

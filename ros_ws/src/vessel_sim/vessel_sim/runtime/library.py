@@ -14,6 +14,7 @@ from the values, equal to what it would decode from DDS (runtime/bus.py). No rcl
 """
 import logging
 import os
+import time
 
 from rosgraph_msgs.msg import Clock
 
@@ -21,7 +22,7 @@ from ..bag.writer import BagWriter
 from ..param_reader import ParamReader
 from ..scenario import namespace, node_name, node_parameters, topic_name, vessel_parameters
 from . import convert
-from .bus import MemoryBus
+from .bus import ColumnsSink, MemoryBus
 from .engine import Engine, LawRunner, Laws
 from .law import LawContext, law_class
 from .messages import Encoded
@@ -70,9 +71,16 @@ def build(world, bus, log):
     return World(plants), Laws(runners)
 
 
-def run(world, out_dir, progress=None):
-    """Run the world's closed loop to its duration; writes out_dir/bag, returns its path.
-    `progress(t_ns)`: called now and then with the simulated time."""
+class CaseTimeout(RuntimeError):
+    """A run went past its deadline (a campaign's --case-timeout)."""
+
+
+def run(world, out_dir, progress=None, bag=True, columns=None, deadline=None):
+    """Run the world's closed loop to its duration: out_dir/bag (unless `bag` is false) and
+    out_dir/logs/library.log; every message also into `columns` (bag/columns.py Columns) when
+    given. `progress(t_ns)`: called now and then with the simulated time; `deadline`: a
+    time.monotonic() past which the run stops with CaseTimeout. Returns the bag's path or
+    None."""
     os.makedirs(os.path.join(out_dir, 'logs'), exist_ok=True)
     logger = logging.getLogger(f'vessel_sim.library.{id(world)}')
     logger.propagate = False
@@ -83,20 +91,31 @@ def run(world, out_dir, progress=None):
 
     def log(level, text):
         logger.log({0: logging.INFO, 1: logging.WARNING}.get(level, logging.ERROR), text)
-    bag = os.path.join(out_dir, 'bag')
-    writer = BagWriter(bag)
-    bus = MemoryBus([writer])
-    bus.topic('/clock', Clock, CLOCK)
-    sim, laws = build(world, bus, log)
-    for v in sim.vessels:                   # latched, before the first /clock (as the plant)
-        for topic, out in v.static_messages():
-            v.emit(topic, out)
-    for topic, msg_type, msg in setpoint_messages(world):
-        bus.topic(topic, msg_type, LATCHED)
-        bus.publish(topic, Encoded.of(msg))
-    Engine(sim, float(world['duration']), lambda t: bus.publish('/clock', convert.clock(t), t),
-           laws.tick).run(progress)
-    writer.close()
-    logger.removeHandler(handler)
-    handler.close()
-    return bag
+    path = os.path.join(out_dir, 'bag') if bag else None
+    sinks = ([BagWriter(path)] if bag else []) + ([ColumnsSink(columns)] if columns else [])
+    try:
+        bus = MemoryBus(sinks)
+        bus.topic('/clock', Clock, CLOCK)
+        sim, laws = build(world, bus, log)
+        for v in sim.vessels:                   # latched, before the first /clock (as the plant)
+            for topic, out in v.static_messages():
+                v.emit(topic, out)
+        for topic, msg_type, msg in setpoint_messages(world):
+            bus.topic(topic, msg_type, LATCHED)
+            bus.publish(topic, Encoded.of(msg))
+        Engine(sim, float(world['duration']), lambda t: bus.publish('/clock', convert.clock(t), t),
+               laws.tick, running=None if deadline is None else _before(deadline)).run(progress)
+    finally:
+        if bag:
+            sinks[0].close()
+        logger.removeHandler(handler)
+        handler.close()
+    return path
+
+
+def _before(deadline):
+    def running():
+        if time.monotonic() > deadline:
+            raise CaseTimeout('past its deadline (case timeout)')
+        return True
+    return running

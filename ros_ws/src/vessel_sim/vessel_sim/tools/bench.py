@@ -1,6 +1,7 @@
 """scripts/bench: figures, printed, never asserted.
 
-    scripts/bench [--quick] [--only baseline,models,graphs,jitter,fleet,startup,campaign,more]
+    scripts/bench [--quick]
+        [--only baseline,models,library,graphs,jitter,fleet,startup,campaign,memory,validate,more]
 
 - the messaging baseline: a bare rclpy publish -> echo in another process -> receive round
   trip, with the standard executor and with the EventsExecutor, in the same run;
@@ -15,6 +16,7 @@
 - start-up: the wall time of a 0.5 s scenario, plots included;
 - campaign scaling: one 20-case library campaign on 1 and on 2 local Dask workers, the wall
   time ratio, and whether both give the same results;
+- the ROS-free loop, memory and the full validation: tools/bench_library.py;
 - further figures from scripts/bench_models/*.py (each a `bench()` returning rows).
 """
 import argparse
@@ -29,6 +31,8 @@ import tempfile
 import time
 
 import numpy as np
+
+from . import bench_library
 
 ECHO = r'''
 import sys
@@ -321,8 +325,8 @@ def extra_benches():
 
 def main(argv=None):
     ap = argparse.ArgumentParser(prog='scripts/bench', description=__doc__.split('\n')[0])
-    ap.add_argument('--only', default='baseline,models,graphs,jitter,fleet,startup,campaign,more',
-                    help='comma-separated sections')
+    ap.add_argument('--only', default='baseline,models,library,graphs,jitter,fleet,startup,'
+                    'campaign,memory,validate,more', help='comma-separated sections')
     ap.add_argument('--quick', action='store_true', help='the ROV only, a shorter fleet run')
     a = ap.parse_args(argv)
     parts = set(a.only.split(','))
@@ -342,6 +346,8 @@ def main(argv=None):
             us, rtf, dt = model_costs(vessel, initial, rate)
             print(f'{vessel}: {us:.1f} us per RK4 step (dt {dt:g} s); with sensors and '
                   f'commands at {rate:g} Hz: real-time factor {rtf:.0f}x')
+    if 'library' in parts:
+        bench_library.library_section(vessels)
     if 'graphs' in parts:
         graph_rates(rtt, vessels)
     if 'jitter' in parts:
@@ -352,6 +358,10 @@ def main(argv=None):
         startup()
     if 'campaign' in parts:
         campaign_scaling()
+    if 'memory' in parts:
+        bench_library.memory_section()
+    if 'validate' in parts:
+        bench_library.validate_section()
     if 'more' in parts:
         rows = extra_benches()
         if rows:

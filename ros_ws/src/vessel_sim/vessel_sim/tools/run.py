@@ -214,43 +214,49 @@ def run(world, out_dir, external_nodes=False):
     return os.path.join(out_dir, 'bag'), wall
 
 
-def run_library(world, out_dir):
+def run_library(world, out_dir, bag=True, deadline=None, show_progress=True):
+    """The world's closed loop in this process (runtime/library.py); returns (series, wall):
+    its measures' columns as recorded in memory (bag/columns.py), and the wall time."""
+    from ..bag.columns import Columns
     from ..runtime import library
     os.makedirs(out_dir, exist_ok=True)
     with open(os.path.join(out_dir, 'scenario.yaml'), 'w') as f:
         yaml.safe_dump(to_file(world), f, sort_keys=False)
     wall0 = time.monotonic()
-    progress = Progress(world['duration'])
+    columns = Columns()
+    progress = Progress(world['duration']) if show_progress else None
     try:
-        bag = library.run(world, out_dir, progress=lambda t_ns: progress.update(t_ns * 1e-9))
+        library.run(world, out_dir, bag=bag, columns=columns, deadline=deadline,
+                    progress=progress and (lambda t_ns: progress.update(t_ns * 1e-9)))
     finally:
-        progress.close()
-    return bag, time.monotonic() - wall0
+        if progress:
+            progress.close()
+    return columns.series(), time.monotonic() - wall0
 
 
-def summarise(world, bag, out_dir, wall):
-    from ..bag.series import read_series
-    series = read_series(bag)
+def summarise(world, series, out_dir, wall, plots=True):
+    """out_dir/summary.json (and the plots, unless `plots` is false) of a run's series."""
+    os.makedirs(out_dir, exist_ok=True)
     summary = {'scenario': world['name'], 'duration_s': world['duration'], 'seed': world['seed'],
                'wall_time_s': round(wall, 2),
                'real_time_factor': round(world['duration'] / wall, 2) if wall > 0 else None,
                'vessels': {}}
-    plots = []
+    made = []
     for v in world['vessels']:
         view = vessel_view(world, v)
         entry = {'vessel': v['vessel']}
         if v['metrics']:
             entry['metrics'] = _call(v['metrics'], series, view)
-        if v['plots']:      # a world of several: each vessel's plots in a folder of its name
+        if v['plots'] and plots:    # a world of several: each vessel's plots in its folder
             where = out_dir if len(world['vessels']) == 1 else os.path.join(out_dir, v['name'])
             os.makedirs(where, exist_ok=True)
-            plots += _call(v['plots'], series, view, where)
+            made += _call(v['plots'], series, view, where)
         summary['vessels'][v['name']] = entry
     if len(world['vessels']) == 1:       # the single-vessel format: its measures at the top
         only = summary['vessels'][world['vessels'][0]['name']]
         summary['vessel'] = only['vessel']
         summary['metrics'] = only.get('metrics')
-    summary['plots'] = [os.path.relpath(p, out_dir) for p in plots]
+    summary['plots'] = [os.path.relpath(p, out_dir) for p in made]
     with open(os.path.join(out_dir, 'summary.json'), 'w') as f:
         json.dump(_json_safe(summary), f, indent=2, sort_keys=False, allow_nan=False)
     return summary
@@ -300,13 +306,16 @@ def main(argv=None):
     out_dir = os.path.abspath(a.out or os.path.join('runs', f"{world['name']}-{stamp}"))
     os.makedirs(out_dir, exist_ok=True)
     if a.library:
-        bag, wall = run_library(world, out_dir)
+        series, wall = run_library(world, out_dir)
     else:
         # the summary's plotting library loads (half a second) while the graph runs
-        threading.Thread(target=importlib.import_module, args=('vessel_sim.plots.figure',),
-                         daemon=True).start()
+        if any(v['plots'] for v in world['vessels']):
+            threading.Thread(target=importlib.import_module, args=('vessel_sim.plots.figure',),
+                             daemon=True).start()
         bag, wall = run(world, out_dir, a.external_nodes)
-    summary = summarise(world, bag, out_dir, wall)
+        from ..bag.series import read_series
+        series = read_series(bag)
+    summary = summarise(world, series, out_dir, wall)
     for name, entry in summary['vessels'].items():
         prefix = f'{name}.' if len(summary['vessels']) > 1 else ''
         for k, v in (entry.get('metrics') or {}).items():
