@@ -20,6 +20,11 @@ CASES = {
     'ship': ('ship_heading_30stbd_22kn', ['duration=20']),
     'hydrofoil': ('hydrofoil_s1_height_step_up', ['duration=4']),
 }
+# worlds of several vessels, for the library loop's comparison with the graph
+WORLDS = {
+    'fleet': ('rov_fleet_10', ['duration=5']),
+    'mixed': ('mixed_ship_passes_rov', ['duration=20']),
+}
 
 
 @pytest.fixture(scope='module')
@@ -30,7 +35,7 @@ def runs(tmp_path_factory):
 
     def run(vessel, seed, copy=0, library=False):
         if (vessel, seed, copy, library) not in cache:
-            scenario, sets = CASES[vessel]
+            scenario, sets = {**CASES, **WORLDS}[vessel]
             tmp = tmp_path_factory.mktemp(f'{vessel}-{seed}-{copy}')
             out = tmp / 'run'
             args = [os.path.join(ROOT, 'scripts', 'run'), scenario, '--out', str(out),
@@ -57,7 +62,7 @@ def test_same_seed_same_bytes_on_every_topic(runs, vessel):
     assert all(len(v) > 0 for v in first.values())
 
 
-@pytest.mark.parametrize('vessel', list(CASES))
+@pytest.mark.parametrize('vessel', list(CASES) + list(WORLDS))
 def test_library_run_writes_what_the_graph_writes(runs, vessel):
     graph, library = runs(vessel, 1), runs(vessel, 1, library=True)
     assert differences(graph, library) == {}

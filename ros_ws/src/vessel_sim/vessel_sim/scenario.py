@@ -22,6 +22,9 @@ WORLD_DEFAULTS = {'description': '', 'duration': None, 'seed': 0, 'mode': 'locks
 VESSEL_DEFAULTS = {'name': None, 'vessel': None, 'initial': {}, 'model': {}, 'sensors': {},
                    'nodes': [], 'setpoints': [], 'commands': [], 'metrics': None, 'plots': None,
                    'dt': None, 'state_rate': None, 'command_timeout': None}
+# vessel keys a world of several may also set at its level: they apply to every vessel whose
+# own entry does not set them (model and sensors key by key)
+SHARED_KEYS = ('plots', 'metrics', 'model', 'sensors')
 NODE_KEYS = {'package', 'executable', 'name', 'parameters'}
 SETPOINT_KEYS = {'t', 'topic', 'type', 'fields'}
 COMMAND_KEYS = {'t', 'topic', 'type', 'fields'}
@@ -51,7 +54,8 @@ def load_scenario(name_or_path, sets=()):
     """The normalised world of a scenario file (by name from the scenarios directory, or a
     path). `sets` are 'key=value' strings with YAML values, applied to the file's own keys
     (dotted paths; numeric parts index lists: nodes.0.parameters.mode, vessels.1.initial.north)
-    before anything is checked."""
+    before anything is checked. In a world of several vessels, a set of one of SHARED_KEYS
+    (plots=null, model.x=...) applies to every vessel, before the sets of one vessel's keys."""
     path = name_or_path if os.path.isfile(name_or_path) else \
         os.path.join(scenarios_dir(), name_or_path + '.yaml')
     if not os.path.isfile(path):
@@ -63,19 +67,31 @@ def load_scenario(name_or_path, sets=()):
             raise ParameterError('scenario', path, f'YAML ({" ".join(str(e).split())})') from None
     if not isinstance(raw, dict):
         raise ParameterError('scenario', path, 'a mapping of keys')
-    for item in sets:
-        key, sep, text = item.partition('=')
-        if not sep or not key.strip():
-            raise ParameterError('--set', item, 'key=value')
-        try:
-            value = yaml.safe_load(text)
-        except yaml.YAMLError:
-            raise ParameterError(key.strip(), text, 'a YAML value') from None
-        _set_path(raw, key.strip(), value)
+    parsed = [_assignment(item) for item in sets]
+    entries = raw.get('vessels') if isinstance(raw.get('vessels'), list) else None
+    if entries is not None:     # a world's vessel keys first, for every vessel; then the rest
+        for key, value in parsed:
+            if key.split('.')[0] in SHARED_KEYS:
+                for i in range(len(entries)):
+                    _set_path(raw, f'vessels.{i}.{key}', copy.deepcopy(value))
+        parsed = [(k, v) for k, v in parsed if k.split('.')[0] not in SHARED_KEYS]
+    for key, value in parsed:
+        _set_path(raw, key, value)
     name = raw.pop('name', None) or os.path.basename(path)[:-5]
     world = normalise(raw)
     world['name'] = name
     return world
+
+
+def _assignment(item):
+    """'key=value' -> (key, value read as YAML)."""
+    key, sep, text = item.partition('=')
+    if not sep or not key.strip():
+        raise ParameterError('--set', item, 'key=value')
+    try:
+        return key.strip(), yaml.safe_load(text)
+    except yaml.YAMLError:
+        raise ParameterError(key.strip(), text, 'a YAML value') from None
 
 
 def normalise(raw):
@@ -90,11 +106,14 @@ def normalise(raw):
         entries = raw.pop('vessels')
         if not isinstance(entries, list) or not entries:
             raise ParameterError('vessels', entries, 'a non-empty list of vessel entries')
+        shared = {k: raw.pop(k) for k in SHARED_KEYS if k in raw}
         if raw:
             key = sorted(raw)[0]
             raise ParameterError(key, raw[key], 'a world key (' + ', '.join(WORLD_DEFAULTS) +
+                                 '), one for every vessel (' + ', '.join(SHARED_KEYS) +
                                  ') or one in an entry of vessels')
-        vessels = [_vessel(e, f'vessels.{i}') for i, e in enumerate(entries)]
+        vessels = [_vessel(_with_shared(e, shared), f'vessels.{i}')
+                   for i, e in enumerate(entries)]
     else:
         ns = raw.pop('namespace', None)
         vessel = _vessel(raw, '')
@@ -107,6 +126,30 @@ def normalise(raw):
     world['vessels'] = vessels
     _check_world(world)
     return world
+
+
+def _with_shared(entry, shared):
+    """A vessel entry with the world-level values of SHARED_KEYS it does not set itself."""
+    if not isinstance(entry, dict):
+        return entry
+    out = dict(entry)
+    for key, value in shared.items():
+        if key in ('model', 'sensors'):
+            if not isinstance(value, dict):
+                raise ParameterError(key, value, 'a mapping')
+            out[key] = _merged(value, entry.get(key) or {})
+        else:
+            out.setdefault(key, value)
+    return out
+
+
+def _merged(base, own):
+    """`base` updated by `own`, nested mappings key by key (own wins)."""
+    out = copy.deepcopy(base)
+    for k, v in own.items():
+        out[k] = _merged(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) \
+            else v
+    return out
 
 
 def _vessel(entry, path):
