@@ -20,7 +20,7 @@ class Run:
         self.wall_s = row.get('wall_s')
         self.log_tail = row.get('log_tail')
         self.run_dir = row.get('run_dir')
-        self.summary, self._series = {}, {}
+        self.summary, self._series = {}, None
         path = os.path.join(self.run_dir or '', 'summary.json')
         if self.status == 'ok' and os.path.isfile(path):
             with open(path) as f:
@@ -30,13 +30,13 @@ class Run:
         self.metrics = self.summary.get('metrics') or {}
 
     def series(self, topic):
-        """{'t', field: array} of a topic of the run's (single) vessel, e.g. 'actuators'."""
-        if topic not in self._series:
+        """{'t', field: array} of a topic of the run's (single) vessel, e.g. 'actuators'; the
+        bag is read once, every topic as columns."""
+        if self._series is None:
             from ..bag.series import read_series
-            name = next(iter(self.summary.get('vessels') or {'': None}))
-            full = f'/{name}/{topic}'
-            self._series[topic] = read_series(os.path.join(self.run_dir, 'bag'), [full])[full]
-        return self._series[topic]
+            self._series = read_series(os.path.join(self.run_dir, 'bag'))
+        name = next(iter(self.summary.get('vessels') or {'': None}))
+        return self._series[f'/{name}/{topic}']
 
     def plots(self):
         return [os.path.join(self.run_dir, p) for p in self.summary.get('plots') or []]
