@@ -70,9 +70,7 @@ def test_every_frame_a_message_names_leads_to_its_odom(runs, case):
     named = set()
     for topic, items in msgs.items():
         ns = topic.strip('/').split('/')[0]
-        # in a world of several vessels the station keeping still stamps cmd/wrench (and the
-        # allocator cmd/thrusters) with a plain base_link: the controllers take no frame prefix
-        if topic in ('/tf', '/tf_static') or (case in VESSELS and '/cmd/' in topic):
+        if topic in ('/tf', '/tf_static'):
             continue
         for _, m in items:
             header = getattr(m, 'header', None)
@@ -85,6 +83,8 @@ def test_every_frame_a_message_names_leads_to_its_odom(runs, case):
                 assert path[-1] == (WORLD_FRAME if case in VESSELS else 'odom'), path
     for ns in VESSELS.get(case, (case,)):      # the plant's, each sensor's, the setpoints'
         assert {f'/{ns}/{t}' for t in ('odom', 'state', 'imu/data')} <= named
+    if case in VESSELS:                        # and the controllers' and allocators'
+        assert {'/rov/cmd/wrench', '/rov/cmd/thrusters', '/rov/cmd/wrench_achieved'} <= named
     assert len(named) >= {'rov': 9, 'submarine': 5, 'ship': 6, 'hydrofoil': 4,
                           'two_vessels': 14}[case], sorted(named)
 

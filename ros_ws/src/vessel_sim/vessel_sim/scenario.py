@@ -325,10 +325,13 @@ def vessel_parameters(v, ros=True):
     return p
 
 
-def node_parameters(world, node):
-    """Parameters of a law's node, as ROS parameters hold them (in the graph and the library
-    loop alike: a law reads the same values wherever it runs)."""
+def node_parameters(world, node, vessel):
+    """Parameters of a law's node of `vessel`, as ROS parameters hold them (in the graph and
+    the library loop alike: a law reads the same values wherever it runs). In a world of
+    several vessels, the frames it names are prefixed with the vessel's name, as the plant's."""
     p = {'rate': float(world['control_rate'])}
+    if len(world['vessels']) > 1:
+        p['frame_prefix'] = vessel['name'] + '/'
     p.update(node.get('parameters') or {})
     return {k: param_value(v) for k, v in p.items()}
 

@@ -124,12 +124,11 @@ class StationKeeping(Law):
         self.scale = self.allocator.allocate(np.array([X, Y, Z, N])).scale
         return [self._wrench(t_ns, (X, Y, Z, N))]
 
-    @staticmethod
-    def _wrench(t_ns, wrench_frd):
+    def _wrench(self, t_ns, wrench_frd):
         X, Y, Z, N = wrench_frd
         msg = WrenchStamped()
         msg.header.stamp = stamp(t_ns)
-        msg.header.frame_id = 'base_link'
+        msg.header.frame_id = self.frame('base_link')
         msg.wrench.force.x, msg.wrench.force.y, msg.wrench.force.z = X, -Y, -Z
         msg.wrench.torque.z = -N
         return ('cmd/wrench', msg)

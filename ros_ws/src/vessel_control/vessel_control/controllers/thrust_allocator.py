@@ -71,7 +71,7 @@ class ThrustAllocator(Law):
                         'thrust limits')
         out = ThrusterCommand()
         out.header.stamp = stamp(t_ns)
-        out.header.frame_id = msg.header.frame_id
+        out.header.frame_id = self.frame('base_link')
         out.thrust = [float(f) for f in result.thrust]
         achieved = WrenchStamped()
         achieved.header = out.header

@@ -59,6 +59,11 @@ class Law:
         self.context = context
         self.rate = params.number('rate', self.default_rate, low=0.0, high=1000.0, low_open=True)
         self.period_ns = int(round(1e9 / self.rate))
+        # the vessel's frames are '<name>/base_link' in a world of several (description/tree.py)
+        self.frame_prefix = params.text('frame_prefix', '')
+        if self.frame_prefix and not self.frame_prefix.endswith('/'):
+            raise ParameterError('frame_prefix', self.frame_prefix,
+                                 "'' or a name ending in /, e.g. rov2/")
         self.diag = Diagnostics(context.name, self.node_name, context.publish_diagnostics,
                                 context.log)
         self.inputs, self.outputs, self._handlers = [], [], {}
@@ -89,6 +94,10 @@ class Law:
 
     def compute(self, t_ns):
         raise NotImplementedError
+
+    def frame(self, name):
+        """The vessel's frame `name` ('base_link') as its plant names it."""
+        return self.frame_prefix + name
 
     def report(self, condition, message, level=WARN):
         self.diag.report(condition, message, level, self.t_ns)

@@ -54,7 +54,7 @@ def build(world, bus, log):
         ns = namespace(v)
         for n in v['nodes']:
             fq = f'{ns}/{node_name(n)}'
-            p = ParamReader(node_parameters(world, n))
+            p = ParamReader(node_parameters(world, n, v))
             law = law_class(n['package'], n['executable'])(p, LawContext(
                 fq, log, lambda m: bus.publish('/diagnostics', Encoded.of(m))))
             p.finish()

@@ -141,7 +141,7 @@ def replay_controller(a):
         raise ParameterError('--node', a.node, 'PACKAGE/EXECUTABLE')
     entry = next((n for n in vessel['nodes'] if n['executable'] == executable),
                  {'package': package, 'executable': executable})
-    params = node_parameters(world, entry)
+    params = node_parameters(world, entry, vessel)
     for item in a.param:
         key, sep, text = item.partition('=')
         if not sep:

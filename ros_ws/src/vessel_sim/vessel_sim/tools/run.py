@@ -152,7 +152,7 @@ def write_container_params(world, path):
             entries.append(f"{n['package']}/{n['executable']}@{namespace(v)}"
                            + (f":{n['name']}" if n.get('name') else ''))
             sections[f'{namespace(v)}/{node_name(n)}'] = {
-                'ros__parameters': node_parameters(world, n)}
+                'ros__parameters': node_parameters(world, n, v)}
     with open(path, 'w') as f:
         yaml.safe_dump({'/container': {'ros__parameters': {'participants': entries}},
                         **sections}, f, sort_keys=False)
