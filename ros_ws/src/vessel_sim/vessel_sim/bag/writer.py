@@ -1,5 +1,5 @@
-"""rosbag2 bag directory writer over the `mcap` library (no ROS): the recorder node feeds it
-serialized CDR messages and their log times.
+"""rosbag2 bag directory writer (no ROS; the MCAP files through bag/mcap_file.py): the recorder
+node and the library loop feed it serialized CDR messages and their log times.
 
 Layout: `<dir>/<dirname>_<i>.mcap` (one file, or several when split) and `<dir>/metadata.yaml`,
 written on close. Each MCAP file: profile `ros2`, one `ros2msg` schema per type with its
@@ -16,16 +16,13 @@ Publish time = log time: no wall clock enters the file, two identical runs give 
 """
 import os
 
-from mcap.writer import CompressionType, Writer
-
 from . import metadata as bagmeta
+from .mcap_file import McapFile
 from .msgdefs import full_definition, type_hash
 from .qos import profiles_yaml
 
 LIBRARY = 'vessel_sim recorder (mcap-python)'
-COMPRESSION = {'zstd': CompressionType.ZSTD, 'lz4': CompressionType.LZ4,
-               'none': CompressionType.NONE}
-NEVER = 2 ** 62   # chunk size given to the mcap Writer: this module decides when chunks close
+COMPRESSION = {'zstd': 'zstd', 'lz4': 'lz4', 'none': ''}   # option -> MCAP chunk compression
 CHUNK_SIZE = 768 * 1024
 
 
@@ -45,42 +42,53 @@ class _File:
         self.stats = bagmeta.FileStats(path)
         self.counts = {}
         self.stream = open(path, 'wb')
-        self.writer = Writer(self.stream, chunk_size=NEVER, compression=compression)
-        self.writer.start(profile='ros2', library=LIBRARY)
+        self.mcap = McapFile(self.stream, compression, 'ros2', LIBRARY)
         self.schemas = {}
         self.channels = {}
         self.chunk = []            # (log time, arrival index, channel id, data)
         self.chunk_bytes = 0
-        self.chunk_start = None
+        self.chunk_start = None    # log time of the open chunk's first message
+        self.chunk_min = None      # and its earliest
 
     def add_topic(self, topic):
         schema = self.schemas.get(topic['type'])
         if schema is None:
-            schema = self.writer.register_schema(
-                name=topic['type'], encoding='ros2msg',
-                data=topic['definition'].encode('utf-8'))
+            schema = self.mcap.register_schema(topic['type'], 'ros2msg',
+                                               topic['definition'].encode('utf-8'))
             self.schemas[topic['type']] = schema
-        self.channels[topic['name']] = self.writer.register_channel(
-            topic=topic['name'], message_encoding='cdr', schema_id=schema,
-            metadata={'offered_qos_profiles': profiles_yaml(topic['qos']),
-                      'topic_type_hash': topic['hash']})
+        self.channels[topic['name']] = self.mcap.register_channel(
+            topic['name'], 'cdr', schema,
+            {'offered_qos_profiles': profiles_yaml(topic['qos']),
+             'topic_type_hash': topic['hash']})
+        self.counts[topic['name']] = 0
 
     def add(self, name, t_ns, data):
-        if self.chunk_start is None:
-            self.chunk_start = t_ns
-        self.chunk.append((t_ns, len(self.chunk), self.channels[name], data))
+        chunk = self.chunk
+        if not chunk:
+            self.chunk_start = self.chunk_min = t_ns
+        elif t_ns < self.chunk_min:
+            self.chunk_min = t_ns
+        chunk.append((t_ns, len(chunk), self.channels[name], data))
         self.chunk_bytes += len(data) + 31      # + MCAP message record overhead
-        self.stats.add(t_ns)
-        self.counts[name] = self.counts.get(name, 0) + 1
+        self.counts[name] += 1
+
+    def start(self):
+        """The earliest log time written so far, the open chunk included (None: none)."""
+        if self.chunk and (self.stats.start is None or self.chunk_min < self.stats.start):
+            return self.chunk_min
+        return self.stats.start
 
     def flush_chunk(self):
-        if not self.chunk:
+        chunk = self.chunk
+        if not chunk:
             return
-        for t_ns, _, channel, data in sorted(self.chunk, key=lambda m: (m[0], m[1])):
-            self.writer.add_message(channel_id=channel, log_time=t_ns, data=data,
-                                    publish_time=t_ns, sequence=0)
-        self.chunk, self.chunk_bytes, self.chunk_start = [], 0, None
-        self.writer.flush()
+        chunk.sort()            # by log time, then arrival (the index is unique)
+        self.stats.add(chunk[0][0])
+        self.stats.add(chunk[-1][0])
+        self.stats.count += len(chunk) - 2
+        self.mcap.write_chunk(chunk)
+        self.chunk, self.chunk_bytes, self.chunk_start, self.chunk_min = [], 0, None, None
+        self.stream.flush()
 
     def size(self):
         return self.stream.tell()
@@ -88,8 +96,8 @@ class _File:
     def finish(self, topics):
         self.flush_chunk()
         meta = bagmeta.bag_metadata(topics, self.counts, [self.stats])
-        self.writer.add_metadata('rosbag2', {'serialized_metadata': bagmeta.dump(meta)})
-        self.writer.finish()
+        self.mcap.add_metadata('rosbag2', {'serialized_metadata': bagmeta.dump(meta)})
+        self.mcap.finish()
         self.stream.close()
 
 
@@ -152,9 +160,9 @@ class BagWriter:
             raise _oserror('write', self.current.path, err) from None
 
     def write(self, name, t_ns, data):
-        f = self.current
+        f = self.files[-1]
         try:
-            split = self._split_due(f, t_ns)
+            split = (self.split_size or self.split_duration_ns) and self._split_due(f, t_ns)
             if f.chunk and (split or f.chunk_bytes >= self.chunk_size or self.chunk_period_ns
                             and t_ns >= f.chunk_start + self.chunk_period_ns):
                 f.flush_chunk()
@@ -177,8 +185,9 @@ class BagWriter:
     def _split_due(self, f, t_ns):
         if self.split_size and f.size() + f.chunk_bytes >= self.split_size:
             return True
-        return bool(self.split_duration_ns and f.stats.start is not None
-                    and t_ns - f.stats.start >= self.split_duration_ns)
+        start = f.start()
+        return bool(self.split_duration_ns and start is not None
+                    and t_ns - start >= self.split_duration_ns)
 
     def close(self):
         """Finish the last file and write metadata.yaml; returns the bag directory."""
