@@ -320,3 +320,38 @@ def test_unwritable_directory_and_full_disk_are_one_line_errors(tmp_path):
         for k in range(300):
             w.write('/clock', k * 10_000_000, clock(k * 10_000_000))
     assert 'full_1.mcap' in str(err.value) and '\n' not in str(err.value)
+
+
+@pytest.mark.parametrize('compression', ['zstd', 'lz4', ''])
+def test_mcap_file_equals_what_the_mcap_writer_writes(tmp_path, compression):
+    """bag/mcap_file.py packs the records itself: the file must be byte for byte the one mcap's
+    Writer writes for the same calls (a channel registered between chunks, one after the last
+    chunk, chunks of several channels with unsorted arrivals, the metadata record)."""
+    from mcap.writer import CompressionType, Writer
+    from vessel_sim.bag.mcap_file import McapFile
+    kind = {'zstd': CompressionType.ZSTD, 'lz4': CompressionType.LZ4, '': CompressionType.NONE}
+    rng = np.random.default_rng(3)
+    chunks = [[(int(t), i, int(ch), rng.bytes(int(n))) for i, (t, ch, n) in enumerate(zip(
+        rng.integers(0, 10**9, 40) + 10**9 * c, rng.integers(1, 3 + c, 40),
+        rng.integers(4, 200, 40)))] for c in range(3)]
+    ours, theirs = open(tmp_path / 'ours.mcap', 'wb'), open(tmp_path / 'theirs.mcap', 'wb')
+    a = McapFile(ours, compression, 'ros2', 'test')
+    b = Writer(theirs, chunk_size=2 ** 62, compression=kind[compression])
+    b.start(profile='ros2', library='test')
+    for w in (a, b):
+        w.register_schema('std_msgs/msg/String', 'ros2msg', b'string data')
+    for c, chunk in enumerate(chunks + [[]]):
+        for w in (a, b):
+            w.register_channel(f'/topic{c}', 'cdr', 1, {'k': str(c)})
+        chunk.sort()
+        a.write_chunk(chunk)
+        for t, _, ch, data in chunk:
+            b.add_message(channel_id=ch, log_time=t, data=data, publish_time=t, sequence=0)
+        b.flush()
+    for w in (a, b):
+        w.add_metadata('rosbag2', {'serialized_metadata': 'x: 1'})
+    a.finish()
+    b.finish()
+    ours.close()
+    theirs.close()
+    assert (tmp_path / 'ours.mcap').read_bytes() == (tmp_path / 'theirs.mcap').read_bytes()
