@@ -109,3 +109,36 @@ def test_bytes_equal_an_independent_serializer(cls):
         assert len(data) % 4 == 0               # as a reader gets it from DDS
         again = bytes(STORE.serialize_cdr(STORE.deserialize_cdr(data, name), name))
         assert again + b'\x00' * (-len(again) % 4) == data
+
+
+@pytest.mark.parametrize('cls', TYPES, ids=lambda c: c.__name__)
+def test_whole_message_packers_equal_the_field_by_field_encoding(cls):
+    """An encoder packs a message of a shape it has seen (strings, sequence lengths) with one
+    struct; a fresh encoder that keeps no shapes encodes field by field: the same bytes."""
+    from vessel_sim.runtime.cdr import Encoder
+    rng = random.Random('packers ' + cls.__name__)
+    packed, plain = Encoder(cls), Encoder(cls, max_shapes=0)
+    for _ in range(30):
+        values = random_values(packed, rng)
+        assert packed.encode(values) == packed.encode(values) == plain.encode(values)
+
+
+@pytest.mark.parametrize('vessel', ['rov', 'submarine', 'ship', 'hydrofoil'])
+def test_actuator_state_from_a_model_equals_the_message_built_from_it(vessel):
+    from vessel_sim.runtime import convert
+    from vessel_sim.simulation import Simulation
+    sim = Simulation.from_config(vessel, initial={'u': 2.0} if vessel == 'ship' else {})
+    for _ in range(3):
+        sim.step()
+    fields = sim.model.actuator_state(sim.x, sim.cmd)
+    msg = ActuatorState()
+    msg.header.stamp.sec, msg.header.stamp.nanosec = 12, 345
+    for key, value in fields.items():
+        if isinstance(value, dict):
+            for k, v in value.items():
+                setattr(getattr(msg, key), k, v)
+        else:
+            setattr(msg, key, value)
+    data = convert.actuator_state(12 * 10**9 + 345, fields)
+    assert data == serialize(msg)
+    assert deserialize_message(data, ActuatorState) == msg

@@ -16,13 +16,20 @@ rosbags library.
 Values are the message's fields depth first, in declaration order: one per primitive or string,
 one per element of a fixed array, one list per sequence (a sequence of messages: a list of
 value lists).
+
+Speed: the strings and the sequence lengths of a message fix all its paddings, so an encoder
+keeps, per such shape seen (up to MAX_SHAPES), one struct for the whole message: one pack call
+instead of one per run of primitives (an Imu: 2 us instead of 8). Messages holding sequences
+of messages (TFMessage, DiagnosticArray) are encoded field by field.
 """
 import functools
 import importlib
+import operator
 import re
 import struct
 
 HEADER = b'\x00\x01\x00\x00'        # CDR, little endian, no options
+MAX_SHAPES = 64     # whole-message packers kept per type (strings differ per shape)
 PRIMITIVES = {'boolean': '?', 'octet': 'c', 'byte': 'c', 'uint8': 'B',   # byte: bytes([v])
               'int8': 'b', 'uint16': 'H', 'int16': 'h', 'uint32': 'I', 'int32': 'i',
               'uint64': 'Q', 'int64': 'q', 'float': 'f', 'double': 'd'}
@@ -80,8 +87,11 @@ def _layout(cls, out, path=()):
 
 
 class Encoder:
-    def __init__(self, msg_class):
+    def __init__(self, msg_class, max_shapes=MAX_SHAPES):
+        """`max_shapes`: whole-message packers kept (0: every message encoded field by
+        field)."""
         self.msg_class = msg_class
+        self.max_shapes = max_shapes
         self.layout = _layout(msg_class, [])
         self.ops = []
         run = []
@@ -95,8 +105,21 @@ class Encoder:
             self.ops.append((kind, fmt))
         if run:
             self.ops.append(_Fixed(run))
+        self._getters = _getters(self.layout)
+        # Whole-message packers by shape (below); none for sequences of messages
+        self._dynamic = [(i, kind) for i, (kind, _, _) in enumerate(self.layout) if kind != 'p']
+        self._packers = None if any(k == 'qm' for _, k in self._dynamic) else {}
 
     def encode(self, values):
+        packers = self._packers
+        if packers is not None:
+            key = tuple([values[i] if kind == 's' else len(values[i]) if kind == 'q'
+                         else tuple(values[i]) for i, kind in self._dynamic])
+            packer = packers.get(key)
+            if packer is None and len(packers) < self.max_shapes:
+                packer = packers[key] = _Packer(self.layout, key)
+            if packer is not None:
+                return packer.pack(values)
         parts = [HEADER]
         end = self._body(values, 0, parts)
         parts.append(b'\x00' * (-end % 4))     # DDS carries payloads in multiples of 4 bytes
@@ -108,15 +131,16 @@ class Encoder:
     def values(self, msg):
         """The flat values of a message object, in the encoder's order."""
         out = []
-        for kind, fmt, path in self.layout:
-            v = msg
-            for step in path:
-                v = v[step] if isinstance(step, int) else getattr(v, step)
-            if kind == 'qm':
-                v = [fmt.values(item) for item in v]
-            elif kind in ('q', 'qs'):
-                v = list(v)
-            out.append(v)
+        for kind, get, extra in self._getters:
+            v = get(msg)
+            if kind == 'p' or kind == 's':
+                out.append(v)
+            elif kind == 'a':
+                out.extend(v)
+            elif kind == 'qm':
+                out.append([extra.values(item) for item in v])
+            else:
+                out.append(list(v))
         return out
 
     def _body(self, values, off, parts):
@@ -140,7 +164,6 @@ class Encoder:
             parts.append(chunk)
             off += len(chunk)
         return off
-
 
 @functools.lru_cache(maxsize=None)
 def encoder(msg_class):
@@ -177,3 +200,95 @@ def _dynamic(kind, fmt, value, off):
     size = struct.calcsize(fmt)
     pad = -off % size if value else 0
     return head + b'\x00' * pad + struct.pack(f'<{len(value)}{fmt}', *value)
+
+
+class _Packer:
+    """One struct for a whole message of a given shape: the strings (by value) and the lengths of
+    the sequences of primitives fix every padding, so one pack call writes the message."""
+
+    def __init__(self, layout, key):
+        fmt, off, steps = ['<4s'], 0, []     # steps: (value index, constant args or None)
+        shape = iter(key)
+
+        def pad(size):
+            nonlocal off
+            n = -off % size
+            fmt.append('x' * n)
+            off += n
+
+        def text(t):
+            nonlocal off
+            data = t.encode() + b'\x00'
+            pad(4)
+            fmt.append(f'I{len(data)}s')
+            off += 4 + len(data)
+            return (len(data), data)
+
+        for i, (kind, f, _) in enumerate(layout):
+            if kind == 'p':
+                size = struct.calcsize(f)
+                pad(size)
+                fmt.append(f)
+                off += size
+                steps.append((i, None))
+            elif kind == 's':
+                steps.append((i, text(next(shape))))
+            elif kind == 'qs':
+                items = next(shape)
+                pad(4)
+                fmt.append('I')
+                off += 4
+                const = [len(items)]
+                for t in items:
+                    const.extend(text(t))
+                steps.append((i, tuple(const)))
+            else:                           # 'q': the count, then the items
+                n = next(shape)
+                pad(4)
+                fmt.append('I')
+                off += 4
+                if n:
+                    size = struct.calcsize(f)
+                    pad(size)
+                    fmt.append(f'{n}{f}')
+                    off += n * size
+                steps.append((i, 'q'))
+        fmt.append('x' * (-off % 4))
+        self.struct = struct.Struct(''.join(fmt))
+        # runs of values passed as they are, between the values that expand
+        self.plan, start = [], 0
+        for i, const in steps:
+            if const is None:
+                continue
+            if i > start:
+                self.plan.append((start, i, None))
+            self.plan.append((i, i + 1, const))
+            start = i + 1
+        if start < len(layout):
+            self.plan.append((start, len(layout), None))
+
+    def pack(self, values):
+        args = [HEADER]
+        for a, b, const in self.plan:
+            if const is None:
+                args += values[a:b]
+            elif const == 'q':
+                seq = values[a]
+                args.append(len(seq))
+                args += seq
+            else:
+                args += const
+        return self.struct.pack(*args)
+
+
+def _getters(layout):
+    """(kind, getter, extra) per field for Encoder.values: 'p' a primitive, 'a' a fixed array
+    (its elements follow in the layout), 's' 'q' 'qs' as in the layout, 'qm' with its encoder."""
+    out = []
+    for kind, fmt, path in layout:
+        if isinstance(path[-1], int):        # an element of a fixed array
+            if path[-1] == 0:
+                out.append(('a', operator.attrgetter('.'.join(path[:-1])), None))
+            continue
+        out.append((kind, operator.attrgetter('.'.join(path)), fmt if kind == 'qm' else None))
+    return out

@@ -11,6 +11,7 @@ where it is published or recorded, made into an object for a reader in the same 
 import importlib
 import math
 
+import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import TwistWithCovarianceStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
@@ -18,7 +19,7 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import FluidPressure, Imu, JointState, NavSatFix, NavSatStatus, Range
 from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
-from vessel_msgs.msg import VesselState
+from vessel_msgs.msg import ActuatorState, VesselState
 
 from .. import frames
 from ..models.base import ParameterError
@@ -34,6 +35,13 @@ _IMU, _ODOM, _STATE, _PRESSURE = encoder(Imu), encoder(Odometry), encoder(Vessel
 _TWIST, _RANGE, _FIX, _WIND, _CLOCK = encoder(TwistWithCovarianceStamped), encoder(Range), \
     encoder(NavSatFix), encoder(Vector3Stamped), encoder(Clock)
 _TF, _JOINTS, _STRING = encoder(TFMessage), encoder(JointState), encoder(String)
+_ACTUATORS = encoder(ActuatorState)
+_ACTUATOR_DEFAULTS = _ACTUATORS.values(ActuatorState())
+# ActuatorState field (or (surfaces|flaps, field)) -> its index among the encoder's values
+_ACTUATOR_INDEX = {path if len(path) > 1 else path[0]: i
+                   for i, (_, _, path) in enumerate(_ACTUATORS.layout)}
+_ACTUATOR_INTS = {k for k, kind in ActuatorState.get_fields_and_field_types().items()
+                  if kind.startswith('uint')}
 
 
 def time_msg(t_ns):
@@ -48,6 +56,12 @@ def _diag(v):
     return (v[0], 0.0, 0.0, 0.0, v[1], 0.0, 0.0, 0.0, v[2])
 
 
+def _floats(v):
+    """A vector's elements as Python floats: the arithmetic below on numpy scalars costs
+    several times as much, for the same IEEE results."""
+    return v.tolist() if isinstance(v, np.ndarray) else v
+
+
 def clock(t_ns):
     return Encoded(_CLOCK, _stamp(t_ns))
 
@@ -55,6 +69,7 @@ def clock(t_ns):
 def odometry(t_ns, x, frame='odom', child='base_link'):
     """nav_msgs/Odometry: pose of base_link in odom (ENU), twist in base_link (FLU); ground truth:
     the covariances stay zero."""
+    x = _floats(x)
     qx, qy, qz, qw = frames.enu_quaternion_from_marine(x[3], x[4], x[5])
     return Encoded(_ODOM, [*_stamp(t_ns), frame, child, x[1], x[0], -x[2], qx, qy, qz, qw, *ZERO36,
                          x[6], -x[7], -x[8], x[9], -x[10], -x[11], *ZERO36])
@@ -62,9 +77,9 @@ def odometry(t_ns, x, frame='odom', child='base_link'):
 
 def vessel_state(t_ns, vessel, truth, water_velocity_body, x, frame='odom_ned'):
     """vessel_msgs/VesselState: ground truth in NED/FRD (frame odom_ned)."""
-    R = frames.rotation_ned_from_body(x[3], x[4], x[5])
-    v_ned = R @ x[6:9]
-    vr = water_velocity_body
+    v_ned = (frames.rotation_ned_from_body(x[3], x[4], x[5]) @ x[6:9]).tolist()
+    x = _floats(x)
+    vr = _floats(water_velocity_body)
     drift = math.atan2(vr[1], vr[0]) if abs(vr[0]) + abs(vr[1]) > 1e-9 else 0.0
     return Encoded(_STATE, [
         *_stamp(t_ns), frame, vessel, x[0], x[1], x[2], x[3], x[4], x[5] % TWO_PI,
@@ -78,9 +93,9 @@ def imu(t_ns, frame_id, meas: m.ImuMeasurement):
         q, cov = (0.0, 0.0, 0.0, 1.0), (-1.0,) + ZERO9[1:]
     else:
         # roll/pitch variances map to rotations about x/y (FLU); heading about -z: same variance
-        q, cov = frames.enu_quaternion_from_marine(*meas.orientation), \
+        q, cov = frames.enu_quaternion_from_marine(*_floats(meas.orientation)), \
             _diag(meas.orientation_variance)
-    w, a = meas.angular_velocity, meas.linear_acceleration
+    w, a = _floats(meas.angular_velocity), _floats(meas.linear_acceleration)
     return Encoded(_IMU, [*_stamp(t_ns), frame_id, *q, *cov, w[0], -w[1], -w[2],
                         *_diag(meas.angular_velocity_variance), a[0], -a[1], -a[2],
                         *_diag(meas.linear_acceleration_variance)])
@@ -132,6 +147,23 @@ def joint_state(t_ns, positions):
 def text(value):
     """std_msgs/String."""
     return Encoded(_STRING, [value])
+
+
+def actuator_state(t_ns, fields):
+    """vessel_msgs/ActuatorState from a model's actuator_state() dict (the nested headers
+    unstamped); the fields it leaves out keep their defaults."""
+    values = list(_ACTUATOR_DEFAULTS)
+    values[0], values[1] = _stamp(t_ns)
+    index = _ACTUATOR_INDEX
+    for key, value in fields.items():
+        if key == 'surfaces' or key == 'flaps':
+            for k, v in value.items():
+                values[index[key, k]] = float(v)
+        elif key in _ACTUATOR_INTS:
+            values[index[key]] = int(value)
+        else:
+            values[index[key]] = value if isinstance(value, (list, tuple)) else float(value)
+    return Encoded(_ACTUATORS, values)
 
 
 # measurement type -> (ROS message type, converter)
