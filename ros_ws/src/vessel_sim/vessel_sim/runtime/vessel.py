@@ -62,9 +62,6 @@ COMMAND_TOPICS = {
                        _propulsion_fields),
 }
 
-_ACTUATOR_FIELDS = ActuatorState.get_fields_and_field_types()
-_SEQUENCE_CASTS = {'sequence<double>': float, 'sequence<string>': str, 'sequence<boolean>': bool}
-
 
 def vessel_seed(seed, name):
     """The seed of a vessel's sensor noise: from the world's seed and the vessel's name, so two
@@ -259,7 +256,7 @@ class VesselPlant:
             emit('odom', convert.odometry(t_ns, x, tree.odom, tree.tf_child))
             emit('state', convert.vessel_state(t_ns, self.kind, truth, truth.water_velocity, x,
                                                tree.odom_ned))
-            emit('actuators', Encoded.of(self._actuator_msg(t_ns, actuators)))
+            emit('actuators', convert.actuator_state(t_ns, actuators))
             joints = tree.joint_positions(actuators)
             if joints:
                 emit('joint_states', convert.joint_state(t_ns, joints))
@@ -288,22 +285,6 @@ class VesselPlant:
         return [('/tf_static', convert.transforms(0, tree.static_transforms())),
                 ('robot_description',
                  convert.text(robot_description(tree, self.name.strip('/') or self.kind)))]
-
-    def _actuator_msg(self, t_ns, actuators):
-        msg = ActuatorState()
-        msg.header.stamp = convert.time_msg(t_ns)
-        for key, value in actuators.items():
-            kind = _ACTUATOR_FIELDS[key]
-            if key in ('surfaces', 'flaps'):
-                sub = getattr(msg, key)
-                for k, v in value.items():
-                    setattr(sub, k, float(v))
-            elif kind.startswith('sequence<'):
-                cast = _SEQUENCE_CASTS[kind]
-                setattr(msg, key, [cast(v) for v in value])
-            else:
-                setattr(msg, key, int(value) if kind.startswith('uint') else float(value))
-        return msg
 
 
 def _every(name, period, dt):
