@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from vessel_sim import frames
-from vessel_sim.models.base import kinematics, rotation_ned_from_body
+from vessel_sim.models.base import rotation_ned_from_body
+from vessel_sim.models.products import kinematics
 
 
 def test_positions_and_body_vectors():

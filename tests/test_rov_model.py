@@ -10,7 +10,8 @@ import pytest
 from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
 from vessel_sim.models import model_class
-from vessel_sim.models.base import ParameterError, kinematics, rk4_step
+from vessel_sim.models.base import ParameterError, rk4_step
+from vessel_sim.models.products import kinematics
 from vessel_sim.models.rov import RovModel
 from vessel_sim.models.thruster_geometry import configuration_matrix, from_params
 

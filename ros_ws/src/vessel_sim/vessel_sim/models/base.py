@@ -70,15 +70,6 @@ def euler_rate_matrix(roll, pitch):
     ))
 
 
-def kinematics(eta, nu):
-    """d eta / dt from body velocities (the 6-DOF kinematic equations,
-    docs/frames-and-units.md#model-frames). These three are also compiled for the models'
-    equations (models/jit.py); the matrix products then call the same BLAS as numpy's."""
-    R = rotation_ned_from_body(eta[3], eta[4], eta[5])
-    T = euler_rate_matrix(eta[3], eta[4])
-    return np.concatenate((R @ nu[0:3], T @ nu[3:6]))
-
-
 def wrap_angle(a):
     """Wrap to (-pi, pi]."""
     return -((-a + np.pi) % (2.0 * np.pi) - np.pi)
@@ -175,18 +166,14 @@ class VesselModel:
     def truth(self, t, x, cmd, env):
         """Ground truth for sensors; specific force from the model's own acceleration:
         f = nu_dot + omega x v - R' (0, 0, g) (body axes), water velocity v - R' v_c."""
+        from .products import truth_vectors     # compiled: this module imports no numba
         x = np.asarray(x, dtype=float)
         xdot = self.derivatives(t, x, cmd, env)
-        _, _, _, phi, theta, psi, u, v, w, p, q, r = x[0:12].tolist()
-        du, dv, dw = xdot[6:9].tolist()
-        R = rotation_ned_from_body(phi, theta, psi)
-        # omega x v written out (np.cross costs 10 us on 3-vectors)
-        accel = np.array([du + (q * w - r * v), dv + (r * u - p * w), dw + (p * v - q * u)])
-        specific_force = accel - R.T @ np.array([0.0, 0.0, env.gravity])
-        water = x[6:9] - R.T @ env.current_ned(t)
-        return Truth(t=t, position=x[0:3].copy(), euler=x[3:6].copy(), velocity=x[6:9].copy(),
-                     angular_velocity=x[9:12].copy(), specific_force=specific_force,
-                     water_velocity=water, extra=self.truth_extra(t, x, xdot, env))
+        vectors = truth_vectors(float(t), x, xdot, env.gravity, env.current_terms)
+        s = x[0:12].copy()
+        return Truth(t=t, position=s[0:3], euler=s[3:6], velocity=s[6:9],
+                     angular_velocity=s[9:12], specific_force=vectors[0:3],
+                     water_velocity=vectors[3:6], extra=self.truth_extra(t, x, xdot, env))
 
     def truth_extra(self, t, x, xdot, env):
         """Model-specific ground truth (Truth.extra) at state x with derivative xdot."""

@@ -23,9 +23,9 @@ from collections import namedtuple
 
 import numpy as np
 
-from .base import CommandField, VesselModel, first_order_rate_limited, kinematics, \
-    rotation_ned_from_body
+from .base import CommandField, VesselModel, first_order_rate_limited, rotation_ned_from_body
 from .jit import njit, wave_points
+from .products import kinematics
 
 FLAPS = ('flap_forward', 'flap_aft_mid', 'flap_aft_port', 'flap_aft_starboard')
 FOILS = ('forward', 'aft_mid', 'aft_port', 'aft_starboard')     # same order as FLAPS

@@ -104,7 +104,7 @@ def njit(fn):
 # Shared helpers, plain Python functions that compiled code may call too (one implementation
 # each; Python callers keep calling them directly). The waves also get a compiled entry point
 # for Python callers (WaveField), whose loops would be slow in Python.
-for _helper in (base.rotation_ned_from_body, base.euler_rate_matrix, base.kinematics,
+for _helper in (base.rotation_ned_from_body, base.euler_rate_matrix,
                 base.first_order_rate_limited, world.current_ned_at, waves.sample_points):
     register_jitable(_helper)
 wave_points = njit(waves.sample_points)

@@ -55,9 +55,9 @@ from collections import namedtuple
 import numpy as np
 
 from ..environment.world import current_ned_at
-from .base import GRAVITY, CommandField, ParameterError, VesselModel, kinematics, \
-    rotation_ned_from_body
+from .base import GRAVITY, CommandField, ParameterError, VesselModel, rotation_ned_from_body
 from .jit import njit
+from .products import dot3, kinematics, mat3t_vec, mat4_vec
 from .thruster_geometry import THRUSTER_NAMES, configuration_matrix, thruster_axes
 
 # Drag keys: (axis, name of the positive-velocity direction, name of the negative one)
@@ -207,10 +207,14 @@ def thrusts(params, omega, ur, vr, wr, r, rho):
     T = K_T W|W| + K_a u_a |W|, astern times `reverse_thrust_ratio`, u_a the water speed along
     each thruster's axis (docs/rov.md#thrust-and-limits)."""
     P = RovParams(*params)
-    ua = P.advance @ np.array((ur, vr, wr, r))
-    aw = np.abs(omega)
-    thrust = rho * (P.kt_per_rho * omega * aw + P.ka_per_rho * ua * aw)
-    return np.where(omega < 0.0, P.reverse_thrust_ratio * thrust, thrust)
+    ua = mat4_vec(P.advance, ur, vr, wr, r)
+    out = np.empty(4)
+    for j in range(4):
+        w = omega[j]
+        aw = abs(w)
+        thrust = rho * (P.kt_per_rho * w * aw + P.ka_per_rho * ua[j] * aw)
+        out[j] = P.reverse_thrust_ratio * thrust if w < 0.0 else thrust
+    return out
 
 
 @njit
@@ -237,23 +241,29 @@ def shaft_accelerations(params, omega, demand, rho):
 def tether_force(params, R, position, nu, nu_c, rho):
     """Force [N] of the tether on the vehicle in body axes (docs/rov.md#tether): R the rotation
     NED from body, position NED [m], nu the vehicle's velocity over ground and nu_c the current,
-    both in body axes [m/s]."""
+    both in body axes [m/s] (3-tuples)."""
     P = RovParams(*params)
     out = np.zeros(3)
     if P.tether_drag_per_rho == 0.0:
         return out
-    to_surface = np.array((P.tether_surface[0] - position[0], P.tether_surface[1] - position[1],
-                           -position[2]))
-    span = math.sqrt(to_surface @ to_surface)
+    s0 = P.tether_surface[0] - position[0]
+    s1 = P.tether_surface[1] - position[1]
+    s2 = -position[2]
+    span = math.sqrt(dot3(s0, s1, s2, s0, s1, s2))
     if span < 1e-9:             # at the surface end: a vertical line
-        to_surface = np.array((0.0, 0.0, -1.0))
-        span = 1.0
-    along = R.T @ (to_surface / span)          # the line's direction in body axes
+        s0, s1, s2, span = 0.0, 0.0, -1.0, 1.0
+    # the line's direction in body axes
+    a0, a1, a2 = mat3t_vec(R, s0 / span, s1 / span, s2 / span)
     for k in range(len(P.tether_nodes)):
         s = P.tether_nodes[k]
-        w = s * nu - nu_c                      # the element's velocity through the water
-        w_n = w - (w @ along) * along          # across the line
-        out -= (P.tether_weights[k] * s * math.sqrt(w_n @ w_n)) * w_n
+        # the element's velocity through the water, and its part across the line
+        w0, w1, w2 = s * nu[0] - nu_c[0], s * nu[1] - nu_c[1], s * nu[2] - nu_c[2]
+        d = dot3(w0, w1, w2, a0, a1, a2)
+        n0, n1, n2 = w0 - d * a0, w1 - d * a1, w2 - d * a2
+        c = P.tether_weights[k] * s * math.sqrt(dot3(n0, n1, n2, n0, n1, n2))
+        out[0] -= c * n0
+        out[1] -= c * n1
+        out[2] -= c * n2
     return rho * P.tether_drag_per_rho * out
 
 
@@ -263,13 +273,15 @@ def rates(t, x, params, demand, rho, current):
     P = RovParams(*params)
     phi, theta, psi = x[3], x[4], x[5]
     u, v, w, p, q, r = x[6], x[7], x[8], x[9], x[10], x[11]
-    omega = x[12:16].copy()
+    omega = x[12:16]
     R = rotation_ned_from_body(phi, theta, psi)
-    nc0, nc1, nc2 = R.T @ current_ned_at(t, current)     # the current in body axes, nu_c = R' v_c
+    c_ned = current_ned_at(t, current)
+    nc0, nc1, nc2 = mat3t_vec(R, c_ned[0], c_ned[1], c_ned[2])   # the current in body axes
     ur, vr, wr = u - nc0, v - nc1, w - nc2
 
-    tau = P.configuration @ thrusts(params, omega, ur, vr, wr, r, rho)
-    f_tether = tether_force(params, R, x[0:3], x[6:9], np.array((nc0, nc1, nc2)), rho)
+    f = thrusts(params, omega, ur, vr, wr, r, rho)
+    tau = mat4_vec(P.configuration, f[0], f[1], f[2], f[3])
+    f_tether = tether_force(params, R, (x[0], x[1], x[2]), (u, v, w), (nc0, nc1, nc2), rho)
 
     # direction-dependent drag -b_i(s) x_i - c_i(s) x_i|x_i| (docs/rov.md#direction-dependent-drag)
     bu, cu, bub, cub, bv, cv, bvb, cvb, bw, cw, bwb, cwb, br, cr, brb, crb = P.drag

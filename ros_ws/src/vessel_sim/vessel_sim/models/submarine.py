@@ -23,8 +23,9 @@ import numpy as np
 
 from ..environment.world import current_ned_at
 from .base import GRAVITY, CommandField, ParameterError, VesselModel, first_order_rate_limited, \
-    kinematics, rotation_ned_from_body
+    rotation_ned_from_body
 from .jit import njit
+from .products import kinematics
 
 # Primed coefficients of the appendix equations, by equation
 # (docs/submarine.md#hydrodynamic-coefficients).
