@@ -82,8 +82,8 @@ class Dvl(Sensor):
             point, rot = sensor_point(truth, self.position)
             down = rot[2, 2]          # down component of the body z axis
             true_alt = env.altitude(point) / down if down > 1e-9 else math.inf
-            noisy = self.altitude_noise.apply(np.array([true_alt if math.isfinite(true_alt)
-                                                        else 0.0]), dt)[0]
+            noisy = self.altitude_noise.apply_floats(
+                [float(true_alt) if math.isfinite(true_alt) else 0.0], dt)[0]
             if true_alt < self.min_altitude:
                 lock, altitude = False, -math.inf
             elif true_alt > self.max_altitude or not math.isfinite(true_alt):

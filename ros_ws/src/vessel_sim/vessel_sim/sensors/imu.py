@@ -29,6 +29,7 @@ from .measurements import ImuMeasurement
 _UNAVAILABLE = np.array([-1.0, 0.0, 0.0])
 _UNAVAILABLE.setflags(write=False)
 _TWO_PI = 2.0 * math.pi
+_ZERO3 = [0.0, 0.0, 0.0]
 
 
 class Imu(Sensor):
@@ -84,32 +85,35 @@ class Imu(Sensor):
         return f
 
     def _measure(self, truth, env, dt):
-        f = self._specific_force_at_sensor(truth, dt)
-        w = truth.angular_velocity
-        gyro = self.gyro.apply(w, dt) if self.gyro else np.zeros(3)
-        accel = self.accel.apply(f, dt) if self.accel else np.zeros(3)
-        return ImuMeasurement(t=truth.t, orientation=self._orientation(truth, f, dt),
-                              orientation_variance=self._orientation_variance(truth),
-                              angular_velocity=gyro, angular_velocity_variance=self._gyro_var,
-                              linear_acceleration=accel,
+        # Python floats from here on (noise.py: the same results, a fraction of the time)
+        f = self._specific_force_at_sensor(truth, dt).tolist()
+        euler = truth.euler.tolist()
+        gyro = self.gyro.apply_floats(truth.angular_velocity.tolist(), dt) if self.gyro \
+            else _ZERO3
+        accel = self.accel.apply_floats(f, dt) if self.accel else _ZERO3
+        return ImuMeasurement(t=truth.t, orientation=np.array(self._orientation(euler, f, dt)),
+                              orientation_variance=self._orientation_variance(euler),
+                              angular_velocity=np.array(gyro),
+                              angular_velocity_variance=self._gyro_var,
+                              linear_acceleration=np.array(accel),
                               linear_acceleration_variance=self._accel_var)
 
-    def _orientation(self, truth, f, dt):
+    def _orientation(self, euler, f, dt):
         if self.attitude is None:
-            return np.zeros(3)
+            return _ZERO3
         if self.attitude_source == 'inclinometer':
-            rp = np.array([math.atan2(-f[1], -f[2]), math.atan2(f[0], math.hypot(f[1], f[2]))])
+            rp = [math.atan2(-f[1], -f[2]), math.atan2(f[0], math.hypot(f[1], f[2]))]
         else:
-            rp = truth.euler[0:2]
-        rp = self.attitude.apply(rp, dt)
+            rp = euler[0:2]
+        rp = self.attitude.apply_floats(rp, dt)
         heading = 0.0
         if self.heading is not None:
-            heading = self.heading.apply(truth.euler[2:3], dt)[0] % _TWO_PI
-        return np.array([rp[0], rp[1], heading])
+            heading = self.heading.apply_floats(euler[2:3], dt)[0] % _TWO_PI
+        return [rp[0], rp[1], heading]
 
-    def _orientation_variance(self, truth):
+    def _orientation_variance(self, euler):
         if self.max_tilt < math.inf:
-            c = math.cos(truth.euler[0]) * math.cos(truth.euler[1])
+            c = math.cos(euler[0]) * math.cos(euler[1])
             tilt = math.acos(max(-1.0, min(1.0, c)))
             if tilt > self.max_tilt:
                 return _UNAVAILABLE

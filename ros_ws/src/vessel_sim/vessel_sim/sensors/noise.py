@@ -20,12 +20,19 @@
 - quantisation to multiples of `quantum`, then saturation to [low, high] (`range`: X means +-X).
 
 `variance` (white sigma^2 + quantum^2 / 12 per axis) is what the messages' covariances carry.
+
+Speed: a sample works on Python floats (numpy's per-call cost on 3-vectors is most of the time,
+for the same IEEE results), and a channel draws its normals from its own generator NORMAL_BLOCK
+at a time: one generator stream gives the same numbers drawn in blocks or one by one, so the
+samples are those of drawing per sample (the channel owns its generator).
 """
 import math
 
 import numpy as np
 
 from ..models.base import ParameterError
+
+NORMAL_BLOCK = 1024
 
 
 def _same_step(dt, cached):
@@ -79,9 +86,11 @@ class NoiseChannel:
         self.bias_tau = float(bias_tau)
         self.quantum = float(quantum)
         self.low, self.high = float(low), float(high)
-        self.bias = rng.standard_normal(self.size) * turn_on_bias
+        self._bias = (rng.standard_normal(self.size) * turn_on_bias).tolist()
         self._has_bias = turn_on_bias > 0.0 or self.bias_walk > 0.0
         self.scale = 1.0 + rng.standard_normal(self.size) * scale_error if scale_error > 0 else None
+        self._scale = None if self.scale is None else self.scale.tolist()
+        self._normals, self._next = [], 0
         self.dynamics = SecondOrderLag(self.size, wn, zeta) if wn is not None else None
         self._clip = math.isfinite(self.low) or math.isfinite(self.high)
         self._walk_dt = None
@@ -104,27 +113,53 @@ class NoiseChannel:
             self._walk_sigma, self._walk_dt = math.sqrt(var), dt
         return self._phi, self._walk_sigma
 
+    @property
+    def bias(self):
+        """The current bias per axis (array)."""
+        return np.array(self._bias)
+
+    def _draw(self, n):
+        """The next n standard normals of the channel's generator (floats)."""
+        i = self._next
+        if i + n > len(self._normals):
+            self._normals = self._normals[i:] + self._rng.standard_normal(
+                max(NORMAL_BLOCK, n)).tolist()
+            i = 0
+        self._next = i + n
+        return self._normals[i:i + n]
+
     def apply(self, value, dt, sigma=None):
-        """Measured value for the true `value` (array of `size`); `dt` is the time since the last
-        sample (bias and dynamics); `sigma` overrides the white sigma for this sample."""
-        y = value
+        """Measured value (array) for the true `value` (array of `size`); `dt` is the time since
+        the last sample (bias and dynamics); `sigma` overrides the white sigma for this sample."""
+        return np.array(self.apply_floats(np.asarray(value, dtype=float).tolist(), dt, sigma))
+
+    def apply_floats(self, y, dt, sigma=None):
+        """`apply` on a list of floats, returning a list."""
         if self.dynamics is not None:
-            y = self.dynamics(y, dt)
-        if self.scale is not None:
-            y = y * self.scale
+            y = self.dynamics(np.array(y), dt).tolist()
+        if self._scale is not None:
+            y = [a * b for a, b in zip(y, self._scale)]
         if self._has_bias:
             if self.bias_walk > 0.0:
                 phi, s = self._walk_coefficients(dt)
-                self.bias = phi * self.bias + s * self._rng.standard_normal(self.size)
-            y = y + self.bias
+                self._bias = [phi * b + s * z for b, z in zip(self._bias, self._draw(self.size))]
+            y = [a + b for a, b in zip(y, self._bias)]
         s = self.sigma if sigma is None else sigma
         if s > 0.0:
-            y = y + s * self._rng.standard_normal(self.size)
+            y = [a + s * z for a, z in zip(y, self._draw(self.size))]
         if self.quantum > 0.0:
-            y = np.rint(y / self.quantum) * self.quantum
+            q = self.quantum
+            y = [round(a / q, 0) * q for a in y]     # round(., 0): half to even, as np.rint
         if self._clip:
-            y = np.clip(y, self.low, self.high)
+            y = [_clip(a, self.low, self.high) for a in y]
         return y
+
+
+def _clip(a, low, high):
+    """np.clip of one float: the value unless beyond a bound (a tie keeps the value, its zero's
+    sign included; NaN stays NaN)."""
+    a = low if a < low else a
+    return high if a > high else a
 
 
 def noise_from_config(p, size, period, rng, white_sigma=None, limits=None):

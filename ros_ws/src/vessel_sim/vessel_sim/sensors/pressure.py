@@ -11,7 +11,6 @@ default. The value is env.pressure(depth of the sensor point) = atmosphere + rho
 """
 import math
 
-import numpy as np
 
 from .base import Sensor
 from .measurements import PressureMeasurement
@@ -42,5 +41,5 @@ class Pressure(Sensor):
         # down component of the lever arm: third row of the body-to-NED rotation
         depth = truth.position[2] + (-math.sin(pitch) * x + cp * math.sin(roll) * y
                                      + cp * math.cos(roll) * z)
-        value = self.noise.apply(np.array([env.pressure(depth)]), dt)[0]
-        return PressureMeasurement(t=truth.t, pressure=float(value), variance=self.variance)
+        value = self.noise.apply_floats([float(env.pressure(depth))], dt)[0]
+        return PressureMeasurement(t=truth.t, pressure=value, variance=self.variance)

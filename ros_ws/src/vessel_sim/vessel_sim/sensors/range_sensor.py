@@ -16,7 +16,6 @@ max_range (or nothing) +inf (REP-117); a detected range is clipped to [min_range
 """
 import math
 
-import numpy as np
 
 from .base import Sensor, sensor_point
 from .measurements import RangeMeasurement
@@ -54,7 +53,7 @@ class RangeSensor(Sensor):
 
     def _measure(self, truth, env, dt):
         d = self.true_range(truth, env)
-        noisy = self.noise.apply(np.array([d if math.isfinite(d) else 0.0]), dt)[0]
+        noisy = self.noise.apply_floats([float(d) if math.isfinite(d) else 0.0], dt)[0]
         if d < self.min_range:
             value = -math.inf
         elif d > self.max_range or not math.isfinite(d):
