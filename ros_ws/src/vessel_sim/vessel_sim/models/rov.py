@@ -79,6 +79,7 @@ RovParams = namedtuple('RovParams', (
 # (tests/test_rov_tether.py).
 _TETHER_NODES, _TETHER_WEIGHTS = np.polynomial.legendre.leggauss(8)
 _TETHER_NODES, _TETHER_WEIGHTS = 0.5 * (_TETHER_NODES + 1.0), 0.5 * _TETHER_WEIGHTS
+_STILL = (0.0, 0.0, 1.0, 0.0, 1.0, 0.0)     # Environment.current_terms of still water
 
 
 class RovModel(VesselModel):
@@ -136,8 +137,6 @@ class RovModel(VesselModel):
         self._ka_per_rho = 2.0 * area * k2 * (2.0 * k1 - 1.0) * diameter
         self.configuration = configuration_matrix(self.arm_port, self.arm_starboard,
                                                   self.inclination)
-        self.thrust_min = np.full(4, -self.thrust_reverse_max)
-        self.thrust_max = np.full(4, self.thrust_forward_max)
         self.thruster_names = list(THRUSTER_NAMES)
         # u_a = advance @ [u_r, v_r, w_r, r]: axis . v_r plus the yaw-rate term of F1/F2
         # (omega x r_j with r_j = (0, -+L, 0)); the inclined thrusters sit at x = 0 with axes
@@ -181,22 +180,18 @@ class RovModel(VesselModel):
     def actuator_state(self, x, cmd):
         """Thrusts produced at state x; the water velocity uses the environment and time of the
         latest derivatives call (the plant integrates before it publishes)."""
-        omega = np.asarray(x[12:16], dtype=float)
-        demand = np.asarray(cmd['thrusters'], dtype=float)
+        x = np.asarray(x, dtype=float)
         env = self._last_env
-        if env is None:
-            water, rho = x[6:9], 1025.0
-        else:
-            R = rotation_ned_from_body(*x[3:6])
-            water, rho = x[6:9] - R.T @ env.current_ned(self._last_t), env.water_density
-        thrust = thrusts(self.kernel_params, omega, float(water[0]), float(water[1]),
-                         float(water[2]), float(x[11]), rho)
-        saturated = (demand > self.thrust_max) | (demand < self.thrust_min)
+        rho, current = (1025.0, _STILL) if env is None else (env.water_density,
+                                                             env.current_terms)
+        thrust = produced_thrusts(self.kernel_params, x, rho, float(self._last_t), current)
+        low, high = -self.thrust_reverse_max, self.thrust_forward_max
         return {
             'thruster_names': list(self.thruster_names),
-            'thruster_thrust': [float(f) for f in thrust],
-            'thruster_shaft_speed': [float(w) for w in omega],
-            'thruster_saturated': [bool(s) for s in saturated],
+            'thruster_thrust': thrust.tolist(),
+            'thruster_shaft_speed': x[12:16].tolist(),
+            'thruster_saturated': [d > high or d < low for d in
+                                   np.asarray(cmd['thrusters'], dtype=float).tolist()],
         }
 
 
@@ -215,6 +210,15 @@ def thrusts(params, omega, ur, vr, wr, r, rho):
         thrust = rho * (P.kt_per_rho * w * aw + P.ka_per_rho * ua[j] * aw)
         out[j] = P.reverse_thrust_ratio * thrust if w < 0.0 else thrust
     return out
+
+
+@njit
+def produced_thrusts(params, x, rho, t, current):
+    """Thrusts [N] at state x in the current `current` (Environment.current_terms) at time t."""
+    R = rotation_ned_from_body(x[3], x[4], x[5])
+    c = current_ned_at(t, current)
+    c0, c1, c2 = mat3t_vec(R, c[0], c[1], c[2])
+    return thrusts(params, x[12:16], x[6] - c0, x[7] - c1, x[8] - c2, x[11], rho)
 
 
 @njit
