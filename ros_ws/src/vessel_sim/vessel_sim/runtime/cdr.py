@@ -19,8 +19,8 @@ value lists).
 
 Speed: the strings and the sequence lengths of a message fix all its paddings, so an encoder
 keeps, per such shape seen (up to MAX_SHAPES), one struct for the whole message: one pack call
-instead of one per run of primitives (an Imu: 2 us instead of 8). Messages holding sequences
-of messages (TFMessage, DiagnosticArray) are encoded field by field.
+instead of one per run of primitives (an Imu: 2 us instead of 8). Beyond MAX_SHAPES shapes
+(texts that change, as diagnostics), messages are encoded field by field.
 """
 import functools
 import importlib
@@ -106,20 +106,27 @@ class Encoder:
         if run:
             self.ops.append(_Fixed(run))
         self._getters = _getters(self.layout)
-        # Whole-message packers by shape (below); none for sequences of messages
-        self._dynamic = [(i, kind) for i, (kind, _, _) in enumerate(self.layout) if kind != 'p']
-        self._packers = None if any(k == 'qm' for _, k in self._dynamic) else {}
+        # whole-message packers by shape (below)
+        self._dynamic = [(i, kind, fmt) for i, (kind, fmt, _) in enumerate(self.layout)
+                         if kind != 'p']
+        self._packers = {}
+
+    def shape(self, values):
+        """What fixes the paddings: the strings, the lengths of the sequences of primitives and
+        the shapes of the messages of a sequence."""
+        return tuple([values[i] if kind == 's' else len(values[i]) if kind == 'q'
+                      else tuple(values[i]) if kind == 'qs'
+                      else tuple([enc.shape(item) for item in values[i]])
+                      for i, kind, enc in self._dynamic])
 
     def encode(self, values):
         packers = self._packers
-        if packers is not None:
-            key = tuple([values[i] if kind == 's' else len(values[i]) if kind == 'q'
-                         else tuple(values[i]) for i, kind in self._dynamic])
-            packer = packers.get(key)
-            if packer is None and len(packers) < self.max_shapes:
-                packer = packers[key] = _Packer(self.layout, key)
-            if packer is not None:
-                return packer.pack(values)
+        key = self.shape(values)
+        packer = packers.get(key)
+        if packer is None and len(packers) < self.max_shapes:
+            packer = packers[key] = _Packer(self.layout, key)
+        if packer is not None:
+            return packer.pack(values)
         parts = [HEADER]
         end = self._body(values, 0, parts)
         parts.append(b'\x00' * (-end % 4))     # DDS carries payloads in multiples of 4 bytes
@@ -203,82 +210,96 @@ def _dynamic(kind, fmt, value, off):
 
 
 class _Packer:
-    """One struct for a whole message of a given shape: the strings (by value) and the lengths of
-    the sequences of primitives fix every padding, so one pack call writes the message."""
+    """One struct for a whole message of a given shape (Encoder.shape), which fixes every
+    padding, so that one pack call writes the message."""
 
     def __init__(self, layout, key):
-        fmt, off, steps = ['<4s'], 0, []     # steps: (value index, constant args or None)
-        shape = iter(key)
+        self._fmt, self._off = ['<4s'], 0
+        self.plan = self._plan(layout, key)
+        self._fmt.append('x' * (-self._off % 4))
+        self.struct = struct.Struct(''.join(self._fmt))
+        del self._fmt, self._off
 
-        def pad(size):
-            nonlocal off
-            n = -off % size
-            fmt.append('x' * n)
-            off += n
+    def _pad(self, size):
+        n = -self._off % size
+        self._fmt.append('x' * n)
+        self._off += n
 
-        def text(t):
-            nonlocal off
-            data = t.encode() + b'\x00'
-            pad(4)
-            fmt.append(f'I{len(data)}s')
-            off += 4 + len(data)
-            return (len(data), data)
+    def _count(self):
+        self._pad(4)
+        self._fmt.append('I')
+        self._off += 4
 
+    def _text(self, t):
+        data = t.encode() + b'\x00'
+        self._count()
+        self._fmt.append(f'{len(data)}s')
+        self._off += len(data)
+        return (len(data), data)
+
+    def _plan(self, layout, key):
+        """[(start, end, how)] over a message's values: how None passes values[start:end] as
+        they are, a tuple gives the constant arguments of a string or string sequence, 'q'
+        expands a sequence of primitives, a list holds the plans of a sequence's messages."""
+        steps, shape = [], iter(key)
         for i, (kind, f, _) in enumerate(layout):
             if kind == 'p':
                 size = struct.calcsize(f)
-                pad(size)
-                fmt.append(f)
-                off += size
-                steps.append((i, None))
-            elif kind == 's':
-                steps.append((i, text(next(shape))))
+                self._pad(size)
+                self._fmt.append(f)
+                self._off += size
+                continue
+            if kind == 's':
+                how = self._text(next(shape))
             elif kind == 'qs':
                 items = next(shape)
-                pad(4)
-                fmt.append('I')
-                off += 4
-                const = [len(items)]
-                for t in items:
-                    const.extend(text(t))
-                steps.append((i, tuple(const)))
-            else:                           # 'q': the count, then the items
+                self._count()
+                how = (len(items),) + tuple(a for t in items for a in self._text(t))
+            elif kind == 'qm':
+                items = next(shape)
+                self._count()
+                how = [self._plan(f.layout, item) for item in items]
+            else:
                 n = next(shape)
-                pad(4)
-                fmt.append('I')
-                off += 4
+                self._count()
                 if n:
                     size = struct.calcsize(f)
-                    pad(size)
-                    fmt.append(f'{n}{f}')
-                    off += n * size
-                steps.append((i, 'q'))
-        fmt.append('x' * (-off % 4))
-        self.struct = struct.Struct(''.join(fmt))
-        # runs of values passed as they are, between the values that expand
-        self.plan, start = [], 0
-        for i, const in steps:
-            if const is None:
-                continue
+                    self._pad(size)
+                    self._fmt.append(f'{n}{f}')
+                    self._off += n * size
+                how = 'q'
+            steps.append((i, how))
+        plan, start = [], 0
+        for i, how in steps:
             if i > start:
-                self.plan.append((start, i, None))
-            self.plan.append((i, i + 1, const))
+                plan.append((start, i, None))
+            plan.append((i, i + 1, how))
             start = i + 1
         if start < len(layout):
-            self.plan.append((start, len(layout), None))
+            plan.append((start, len(layout), None))
+        return plan
 
     def pack(self, values):
         args = [HEADER]
-        for a, b, const in self.plan:
-            if const is None:
-                args += values[a:b]
-            elif const == 'q':
-                seq = values[a]
-                args.append(len(seq))
-                args += seq
-            else:
-                args += const
+        _arguments(self.plan, values, args)
         return self.struct.pack(*args)
+
+
+def _arguments(plan, values, args):
+    for a, b, how in plan:
+        if how is None:
+            args += values[a:b]
+        elif how == 'q':
+            seq = values[a]
+            args.append(len(seq))
+            args += seq
+        elif type(how) is list:
+            items = values[a]
+            args.append(len(items))
+            for sub, item in zip(how, items):
+                _arguments(sub, item, args)
+        else:
+            args += how
 
 
 def _getters(layout):
