@@ -110,6 +110,9 @@ class Encoder:
         self._dynamic = [(i, kind, fmt) for i, (kind, fmt, _) in enumerate(self.layout)
                          if kind != 'p']
         self._packers = {}
+        strings = [i for i, kind, _ in self._dynamic if kind == 's']
+        if len(strings) == len(self._dynamic):     # strings only: they are the shape
+            self.shape = operator.itemgetter(*strings) if strings else _no_shape
 
     def shape(self, values):
         """What fixes the paddings: the strings, the lengths of the sequences of primitives and
@@ -124,7 +127,7 @@ class Encoder:
         key = self.shape(values)
         packer = packers.get(key)
         if packer is None and len(packers) < self.max_shapes:
-            packer = packers[key] = _Packer(self.layout, key)
+            packer = packers[key] = _Packer(self.layout, key if isinstance(key, tuple) else (key,))
         if packer is not None:
             return packer.pack(values)
         parts = [HEADER]
@@ -209,97 +212,81 @@ def _dynamic(kind, fmt, value, off):
     return head + b'\x00' * pad + struct.pack(f'<{len(value)}{fmt}', *value)
 
 
+def _no_shape(values):
+    return ()
+
+
 class _Packer:
-    """One struct for a whole message of a given shape (Encoder.shape), which fixes every
-    padding, so that one pack call writes the message."""
+    """A whole message of one shape (Encoder.shape), which fixes every padding and every offset:
+    the bytes of its header, strings, counts and paddings as a template, and its runs of
+    primitives packed into a copy of it, one pack_into call per run."""
 
     def __init__(self, layout, key):
-        self._fmt, self._off = ['<4s'], 0
-        self.plan = self._plan(layout, key)
-        self._fmt.append('x' * (-self._off % 4))
-        self.struct = struct.Struct(''.join(self._fmt))
-        del self._fmt, self._off
+        self._parts, self._off, self.runs = [], 0, []   # runs: (Struct, offset, path, a, b)
+        self._message(layout, key, ())
+        self._parts.append(b'\x00' * (-self._off % 4))
+        self.template = HEADER + b''.join(self._parts)
+        del self._parts, self._off
 
-    def _pad(self, size):
-        n = -self._off % size
-        self._fmt.append('x' * n)
-        self._off += n
+    def _put(self, data):
+        self._parts.append(data)
+        self._off += len(data)
 
-    def _count(self):
-        self._pad(4)
-        self._fmt.append('I')
-        self._off += 4
+    def _count(self, n):
+        self._put(b'\x00' * (-self._off % 4) + struct.pack('<I', n))
 
     def _text(self, t):
         data = t.encode() + b'\x00'
-        self._count()
-        self._fmt.append(f'{len(data)}s')
-        self._off += len(data)
-        return (len(data), data)
+        self._count(len(data))
+        self._put(data)
 
-    def _plan(self, layout, key):
-        """[(start, end, how)] over a message's values: how None passes values[start:end] as
-        they are, a tuple gives the constant arguments of a string or string sequence, 'q'
-        expands a sequence of primitives, a list holds the plans of a sequence's messages."""
-        steps, shape = [], iter(key)
-        for i, (kind, f, _) in enumerate(layout):
+    def _run(self, fmts, path, a, b):
+        """values[path][a:b], primitives of formats `fmts`, at the current offset."""
+        self._put(b'\x00' * (-self._off % struct.calcsize(fmts[0])))
+        fmt, end = '<', self._off
+        for f in fmts:
+            size = struct.calcsize(f)
+            fmt += 'x' * (-end % size) + f
+            end += -end % size + size
+        packer = struct.Struct(fmt)
+        self.runs.append((packer, len(HEADER) + self._off, path, a, b))
+        self._put(b'\x00' * packer.size)
+
+    def _message(self, layout, key, path):
+        shape, run = iter(key), []
+        for i, (kind, f, _) in enumerate(layout + [('end', None, None)]):
             if kind == 'p':
-                size = struct.calcsize(f)
-                self._pad(size)
-                self._fmt.append(f)
-                self._off += size
+                run.append(f)
                 continue
+            if run:
+                self._run(run, path, i - len(run), i)
+                run = []
             if kind == 's':
-                how = self._text(next(shape))
+                self._text(next(shape))
             elif kind == 'qs':
                 items = next(shape)
-                self._count()
-                how = (len(items),) + tuple(a for t in items for a in self._text(t))
+                self._count(len(items))
+                for t in items:
+                    self._text(t)
             elif kind == 'qm':
                 items = next(shape)
-                self._count()
-                how = [self._plan(f.layout, item) for item in items]
-            else:
+                self._count(len(items))
+                for k, item in enumerate(items):
+                    self._message(f.layout, item, path + (i, k))
+            elif kind == 'q':
                 n = next(shape)
-                self._count()
+                self._count(n)
                 if n:
-                    size = struct.calcsize(f)
-                    self._pad(size)
-                    self._fmt.append(f'{n}{f}')
-                    self._off += n * size
-                how = 'q'
-            steps.append((i, how))
-        plan, start = [], 0
-        for i, how in steps:
-            if i > start:
-                plan.append((start, i, None))
-            plan.append((i, i + 1, how))
-            start = i + 1
-        if start < len(layout):
-            plan.append((start, len(layout), None))
-        return plan
+                    self._run([f] * n, path + (i,), 0, n)
 
     def pack(self, values):
-        args = [HEADER]
-        _arguments(self.plan, values, args)
-        return self.struct.pack(*args)
-
-
-def _arguments(plan, values, args):
-    for a, b, how in plan:
-        if how is None:
-            args += values[a:b]
-        elif how == 'q':
-            seq = values[a]
-            args.append(len(seq))
-            args += seq
-        elif type(how) is list:
-            items = values[a]
-            args.append(len(items))
-            for sub, item in zip(how, items):
-                _arguments(sub, item, args)
-        else:
-            args += how
+        buf = bytearray(self.template)
+        for packer, offset, path, a, b in self.runs:
+            v = values
+            for step in path:
+                v = v[step]
+            packer.pack_into(buf, offset, *v[a:b])
+        return bytes(buf)
 
 
 def _getters(layout):
