@@ -139,13 +139,16 @@ class NoiseChannel:
             y = self.dynamics(np.array(y), dt).tolist()
         if self._scale is not None:
             y = [a * b for a, b in zip(y, self._scale)]
+        s = self.sigma if sigma is None else sigma
         if self._has_bias:
             if self.bias_walk > 0.0:
-                phi, s = self._walk_coefficients(dt)
-                self._bias = [phi * b + s * z for b, z in zip(self._bias, self._draw(self.size))]
-            y = [a + b for a, b in zip(y, self._bias)]
-        s = self.sigma if sigma is None else sigma
-        if s > 0.0:
+                phi, w = self._walk_coefficients(dt)
+                self._bias = [phi * b + w * z for b, z in zip(self._bias, self._draw(self.size))]
+            if s > 0.0:     # (y + b) + s z: the bias, then the white noise
+                y = [(a + b) + s * z for a, b, z in zip(y, self._bias, self._draw(self.size))]
+            else:
+                y = [a + b for a, b in zip(y, self._bias)]
+        elif s > 0.0:
             y = [a + s * z for a, z in zip(y, self._draw(self.size))]
         if self.quantum > 0.0:
             q = self.quantum
