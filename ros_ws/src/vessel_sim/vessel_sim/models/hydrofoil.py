@@ -19,13 +19,15 @@ params/hydrofoil.yaml. The equations are compiled (models/jit.py). In short:
 - Optional first-order flap servos (`flap_time_constant` > 0); the thesis has none (surface =
   command), which is the default.
 """
+import math
 from collections import namedtuple
 
 import numpy as np
+from numba.extending import register_jitable
 
 from .base import CommandField, VesselModel, first_order_rate_limited, rotation_ned_from_body
 from .jit import njit, wave_points
-from .products import kinematics
+from .products import dot3, kinematics
 
 FLAPS = ('flap_forward', 'flap_aft_mid', 'flap_aft_port', 'flap_aft_starboard')
 FOILS = ('forward', 'aft_mid', 'aft_port', 'aft_starboard')     # same order as FLAPS
@@ -178,9 +180,18 @@ def water(t, x, points, *sea):
     """NED positions of the points (rows), the local wave elevation (up) and the wave particle
     velocity in body axes (rows: R' v_ned)."""
     R = rotation_ned_from_body(x[3], x[4], x[5])
-    ned = x[0:3] + points @ R.T
+    n = points.shape[0]
+    ned = np.empty((n, 3))
+    for i in range(n):
+        for j in range(3):
+            ned[i, j] = x[j] + dot3(points[i, 0], points[i, 1], points[i, 2],
+                                    R[j, 0], R[j, 1], R[j, 2])
     eta, vel = wave_points(t, ned[:, 0].copy(), ned[:, 1].copy(), ned[:, 2].copy(), True, *sea)
-    return ned, eta, vel @ R
+    body = np.empty((n, 3))
+    for i in range(n):
+        for j in range(3):
+            body[i, j] = dot3(vel[i, 0], vel[i, 1], vel[i, 2], R[0, j], R[1, j], R[2, j])
+    return ned, eta, body
 
 
 @njit
@@ -192,45 +203,72 @@ def forces(t, x, params, points, demand, rho, g, *sea):
     u, v, w, p, q, r = x[6], x[7], x[8], x[9], x[10], x[11]
     R = rotation_ned_from_body(x[3], x[4], x[5])
     ned, eta, wave = water(t, x, points, *sea)
-    depth = ned[:, 2] + eta
-    flaps = x[12:16].copy() if P.servos else np.array(demand)
-    flaps = np.minimum(np.maximum(flaps, -P.flap_limit), P.flap_limit)
+    depth = np.empty(4)
+    lift = np.empty(4)
+    # sums of the forces and of the moments' terms, each accumulated from 0.0 in index order
+    ffx_sum = fsx_sum = fsy_sum = ffz_sum = 0.0
+    m_fy_ffz = m_sz_fsy = m_foil = m_sz_fsx = m_fy_ffx = m_strut = 0.0
 
     # foils: only x and z forces; local heave velocity w + p y_i - q x_i; F = q A C with
     # q = rho u_r^2 / 2, none when the panel centre is out of the water
-    fx_, fy_, fz_ = P.foil_points[:, 0], P.foil_points[:, 1], P.foil_points[:, 2]
-    w_r = w + p * fy_ - q * fx_ - wave[0:4, 2]
-    u_r = u - wave[0:4, 0]             # the listing's u_i = U: no q and r arm terms
-    alpha = P.incidence + np.arctan2(w_r, u_r)
-    q_dyn = 0.5 * rho * u_r ** 2 * P.foil_area * (depth[0:4] > 0.0)
-    lift = q_dyn * (P.cl_alpha * alpha + P.cl_delta * flaps + P.cl0)
-    drag = q_dyn * (P.cd0 + P.cd_delta * flaps)
-    ffx = -drag + alpha * lift
-    ffz = -drag * alpha - lift
+    for i in range(4):
+        depth[i] = ned[i, 2] + eta[i]
+        flap = x[12 + i] if P.servos else demand[i]
+        flap = _minimum(_maximum(flap, -P.flap_limit), P.flap_limit)
+        fx_, fy_, fz_ = P.foil_points[i, 0], P.foil_points[i, 1], P.foil_points[i, 2]
+        w_r = w + p * fy_ - q * fx_ - wave[i, 2]
+        u_r = u - wave[i, 0]             # the listing's u_i = U: no q and r arm terms
+        alpha = P.incidence[i] + math.atan2(w_r, u_r)
+        q_dyn = 0.5 * rho * u_r ** 2 * P.foil_area[i] * (1.0 if depth[i] > 0.0 else 0.0)
+        lift[i] = q_dyn * (P.cl_alpha[i] * alpha + P.cl_delta[i] * flap + P.cl0[i])
+        drag = q_dyn * (P.cd0[i] + P.cd_delta[i] * flap)
+        ffx = -drag + alpha * lift[i]
+        ffz = -drag * alpha - lift[i]
+        ffx_sum += ffx
+        ffz_sum += ffz
+        m_fy_ffz += fy_ * ffz
+        m_foil += fz_ * ffx - fx_ * ffz
+        m_fy_ffx += fy_ * ffx
 
     # struts (the forward one at the forward foil's point, water points 0, 4, 5): x and y
     # forces; local sway velocity v + r x_i - p z_i at the foil depth, as the listing
-    sx, sy, sz = P.strut_points[:, 0], P.strut_points[:, 1], P.strut_points[:, 2]
-    strut = np.array((0, 4, 5))
-    strut_wave = wave[strut]
-    se = np.maximum(depth[strut], 0.0)
-    u_s = u - strut_wave[:, 0]
-    beta = np.arctan2(v + r * sx - p * sz - strut_wave[:, 1], u_s)
-    q_s = 0.5 * rho * u_s ** 2 * P.strut_chord * se
-    side = q_s * P.strut_side_slope * beta
-    s_drag = q_s * P.strut_cd
-    fsx = -s_drag - beta * side
-    fsy = -beta * s_drag + side
-    sz_at = sz - P.strut_force_point * se     # force point 40 % of SE above the foil
+    for k in range(3):
+        i = 0 if k == 0 else k + 3
+        sx, sy, sz = P.strut_points[k, 0], P.strut_points[k, 1], P.strut_points[k, 2]
+        se = _maximum(ned[i, 2] + eta[i], 0.0)
+        u_s = u - wave[i, 0]
+        beta = math.atan2(v + r * sx - p * sz - wave[i, 1], u_s)
+        q_s = 0.5 * rho * u_s ** 2 * P.strut_chord * se
+        side = q_s * P.strut_side_slope * beta
+        s_drag = q_s * P.strut_cd
+        fsx = -s_drag - beta * side
+        fsy = -beta * s_drag + side
+        sz_at = sz - P.strut_force_point * se     # force point 40 % of SE above the foil
+        fsx_sum += fsx
+        fsy_sum += fsy
+        m_sz_fsy += sz_at * fsy
+        m_sz_fsx += sz_at * fsx
+        m_strut += sx * fsy - sy * fsx
 
-    gravity = P.mass * g * R[2, :]            # R' (0, 0, m g)
-    force = np.array((ffx.sum() + fsx.sum() + P.thrust, fsy.sum(), ffz.sum())) + gravity
+    mg = P.mass * g                           # gravity R' (0, 0, m g)
+    force = np.array((ffx_sum + fsx_sum + P.thrust + mg * R[2, 0], fsy_sum + mg * R[2, 1],
+                      ffz_sum + mg * R[2, 2]))
     # sum of r_i x F_i: foils (Fx, 0, Fz), struts (Fx, Fy, 0), thrust (T, 0, 0) at y = 0
-    moment = np.array((
-        (fy_ * ffz).sum() - (sz_at * fsy).sum(),
-        (fz_ * ffx - fx_ * ffz).sum() + (sz_at * fsx).sum() + P.thrust_z * P.thrust,
-        -(fy_ * ffx).sum() + (sx * fsy - sy * fsx).sum()))
-    return force, moment, depth[0:4].copy(), lift
+    moment = np.array((m_fy_ffz - m_sz_fsy, m_foil + m_sz_fsx + P.thrust_z * P.thrust,
+                       -m_fy_ffx + m_strut))
+    return force, moment, depth, lift
+
+
+@register_jitable
+def _maximum(a, b):
+    """np.maximum of two floats (a tie keeps a; NaN wins)."""
+    return a if a >= b or a != a else b
+
+
+@register_jitable
+def _minimum(a, b):
+    """np.minimum of two floats (a tie keeps a; NaN wins)."""
+    return a if a <= b or a != a else b
 
 
 @njit
