@@ -6,7 +6,8 @@ import numba
 import numpy as np
 import pytest
 
-from vessel_sim.models.products import dot3, kinematics, mat3_vec, mat3t_vec, mat4_vec
+from vessel_sim.models.products import dot3, kinematics, lag_update, mat3_vec, mat3t_vec, \
+    mat4_vec
 from vessel_sim.models.base import euler_rate_matrix, rotation_ned_from_body
 
 
@@ -61,3 +62,12 @@ def test_kinematics_are_the_rotation_and_euler_rate_products(eta):
     expected = np.concatenate((rotation_ned_from_body(*eta[3:6]) @ nu[0:3],
                                euler_rate_matrix(eta[3], eta[4]) @ nu[3:6]))
     assert kinematics(eta, nu) == pytest.approx(expected, rel=1e-15, abs=1e-15)
+
+
+def test_lag_update_is_the_discretised_step():
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        ad, bd = rng.standard_normal((2, 2)), rng.standard_normal((2, 1))
+        x, u, u_prev = rng.standard_normal((2, 3)), rng.standard_normal(3), rng.standard_normal(3)
+        expected = ad @ x + bd * (0.5 * (u + u_prev))
+        assert lag_update(ad, bd, x, u, u_prev) == pytest.approx(expected, rel=1e-14, abs=1e-14)

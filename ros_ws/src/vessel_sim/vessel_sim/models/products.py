@@ -1,6 +1,6 @@
 """The small matrix-vector and dot products of the compiled equations, written out, and what is
-built on them: the 6-DOF kinematics and the ground truth's vectors (numba; those two also have
-compiled entry points for Python callers).
+built on them: the 6-DOF kinematics, the ground truth's vectors and the update of the sensors'
+second-order lag (numba; those three also have compiled entry points for Python callers).
 
 numba hands a product such as `R @ v` to BLAS (OpenBLAS, as numpy does), about 0.2 us of call and
 allocation for a 3-vector, more than the model's arithmetic. Written out with the order of
@@ -10,7 +10,8 @@ numpy's BLAS on random and zero-laden inputs):
 - a 3-vector dot product (ddot) and A.T @ v for a C-ordered 3x3 A (dgemv 'N'): the products
   accumulated by fused multiply-adds in index order;
 - A @ v for a C-ordered 3x3 A (dgemv 'T', its 3-column path): fma(a2, v2, fma(a0, v0, a1 v1));
-- A @ v for a C-ordered 4x4 A (dgemv 'T', its 4x4 kernel): (a0 v0 + a2 v2) + (a1 v1 + a3 v3).
+- A @ v for a C-ordered 4x4 A (dgemv 'T', its 4x4 kernel): (a0 v0 + a2 v2) + (a1 v1 + a3 v3);
+- the elements of a small matrix product (dgemm): like the dot product.
 Each ends with + 0.0: BLAS adds its sum to a zeroed output, so an exact zero is never -0.0.
 `fma(a, b, c)` is a * b + c rounded once (LLVM's llvm.fma: the FMA instruction, or an exact
 software fallback without one).
@@ -41,6 +42,12 @@ def fma(typingctx, a, b, c):
 def dot3(a0, a1, a2, b0, b1, b2):
     """(a0, a1, a2) . (b0, b1, b2)."""
     return fma(a2, b2, fma(a1, b1, a0 * b0)) + 0.0
+
+
+@register_jitable
+def dot2(a0, a1, b0, b1):
+    """(a0, a1) . (b0, b1)."""
+    return fma(a1, b1, a0 * b0) + 0.0
 
 
 @register_jitable
@@ -95,4 +102,17 @@ def truth_vectors(t, x, xdot, gravity, current):
     out[1] = xdot[7] + (r * u - p * w) - g1
     out[2] = xdot[8] + (p * v - q * u) - g2
     out[3], out[4], out[5] = u - c0, v - c1, w - c2
+    return out
+
+
+@njit
+def lag_update(ad, bd, x, u, u_prev):
+    """The state (2, n) of SecondOrderLag (sensors/noise.py) after one sample:
+    ad @ x + bd (u + u_prev) / 2, ad (2, 2) and bd (2, 1) its discretisation."""
+    n = x.shape[1]
+    out = np.empty((2, n))
+    for i in range(2):
+        for j in range(n):
+            out[i, j] = dot2(ad[i, 0], ad[i, 1], x[0, j], x[1, j]) \
+                + bd[i, 0] * (0.5 * (u[j] + u_prev[j]))
     return out

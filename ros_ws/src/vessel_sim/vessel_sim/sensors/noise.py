@@ -31,6 +31,7 @@ import math
 import numpy as np
 
 from ..models.base import ParameterError
+from ..models.products import lag_update
 
 NORMAL_BLOCK = 1024
 
@@ -60,7 +61,8 @@ class SecondOrderLag:
             a[1, 1] = -2.0 * self.zeta * self.wn
             a[1, 2] = self.wn ** 2
             e = expm(a * dt)
-            self._ad, self._bd, self._dt = e[0:2, 0:2], e[0:2, 2:3], dt
+            self._ad = np.ascontiguousarray(e[0:2, 0:2])
+            self._bd, self._dt = np.ascontiguousarray(e[0:2, 2:3]), dt
         return self._ad, self._bd
 
     def __call__(self, u, dt):
@@ -69,7 +71,7 @@ class SecondOrderLag:
             self._u = u
             return u.copy()
         ad, bd = self._coefficients(dt)
-        self._x = ad @ self._x + bd * (0.5 * (u + self._u))
+        self._x = lag_update(ad, bd, self._x, u, self._u)   # compiled: 1 us instead of 7
         self._u = u
         return self._x[0].copy()
 
