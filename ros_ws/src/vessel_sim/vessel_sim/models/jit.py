@@ -1,10 +1,12 @@
 """numba set-up for the models' compiled equations.
 
 Each model's equations (`rates`) and its RK4 step are numba-compiled functions: a
-Simulation.step costs 9-22 us instead of the 85-300 us of numpy on arrays of 16 elements
-(scalar Python would not reach 5x: the interpreter's cost per operation stays). Only this module
-and the model modules import numba (about 0.25 s per process with a warm cache); controllers
-import `models.base`, which does not.
+Simulation.step costs 8-14 us instead of the 85-300 us of numpy on arrays of 16 elements
+(scalar Python would not reach 5x: the interpreter's cost per operation stays); their small
+matrix products are written out (models/products.py), as BLAS calls cost more than the
+arithmetic. Only this module and the model modules import numba (about 0.25 s per process with
+a warm cache; the sensors' noise through models/products.py); controllers import `models.base`,
+which does not.
 
 Compiled code is cached on disk (numba's `cache=True`), in this order:
 - `NUMBA_CACHE_DIR` if the environment sets it;
