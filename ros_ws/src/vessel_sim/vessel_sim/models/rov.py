@@ -137,6 +137,8 @@ class RovModel(VesselModel):
         self._ka_per_rho = 2.0 * area * k2 * (2.0 * k1 - 1.0) * diameter
         self.configuration = configuration_matrix(self.arm_port, self.arm_starboard,
                                                   self.inclination)
+        self.thrust_min = np.full(4, -self.thrust_reverse_max)
+        self.thrust_max = np.full(4, self.thrust_forward_max)
         self.thruster_names = list(THRUSTER_NAMES)
         # u_a = advance @ [u_r, v_r, w_r, r]: axis . v_r plus the yaw-rate term of F1/F2
         # (omega x r_j with r_j = (0, -+L, 0)); the inclined thrusters sit at x = 0 with axes
@@ -185,13 +187,14 @@ class RovModel(VesselModel):
         rho, current = (1025.0, _STILL) if env is None else (env.water_density,
                                                              env.current_terms)
         thrust = produced_thrusts(self.kernel_params, x, rho, float(self._last_t), current)
-        low, high = -self.thrust_reverse_max, self.thrust_forward_max
+        demand = np.asarray(cmd['thrusters'], dtype=float).tolist()
         return {
             'thruster_names': list(self.thruster_names),
             'thruster_thrust': thrust.tolist(),
             'thruster_shaft_speed': x[12:16].tolist(),
-            'thruster_saturated': [d > high or d < low for d in
-                                   np.asarray(cmd['thrusters'], dtype=float).tolist()],
+            'thruster_saturated': [d > high or d < low for d, low, high in
+                                   zip(demand, self.thrust_min.tolist(),
+                                       self.thrust_max.tolist())],
         }
 
 
