@@ -139,6 +139,6 @@ def test_actuator_state_from_a_model_equals_the_message_built_from_it(vessel):
                 setattr(getattr(msg, key), k, v)
         else:
             setattr(msg, key, value)
-    data = convert.actuator_state(12 * 10**9 + 345, fields)
-    assert data == serialize(msg)
-    assert deserialize_message(data, ActuatorState) == msg
+    out = convert.actuator_state(12 * 10**9 + 345, fields)
+    assert out.data == serialize(msg)
+    assert deserialize_message(out.data, ActuatorState) == msg == out.message()
