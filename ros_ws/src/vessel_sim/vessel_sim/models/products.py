@@ -4,9 +4,11 @@ second-order lag (numba; those three also have compiled entry points for Python 
 
 numba hands a product such as `R @ v` to BLAS (OpenBLAS, as numpy does), about 0.2 us of call and
 allocation for a 3-vector, more than the model's arithmetic. Written out with the order of
-operations of OpenBLAS's x86-64 kernels, they give the same results bit for bit at a few ns, so
-the models' trajectories stay what they were (tests/test_products.py checks them against
-numpy's BLAS on random and zero-laden inputs):
+operations of OpenBLAS 0.3's x86-64 FMA kernels (found by comparing bit for bit with the
+kernels numba and numpy called here, on random and zero-laden inputs), they give the results
+those gave at a few ns, so the models' trajectories and the recorded bags stayed bit for bit
+what they were; on another BLAS build the old products could round differently, these do not
+(tests/test_products.py: numpy's products to rounding, exact inputs exactly, zero's sign):
 - a 3-vector dot product (ddot) and A.T @ v for a C-ordered 3x3 A (dgemv 'N'): the products
   accumulated by fused multiply-adds in index order;
 - A @ v for a C-ordered 3x3 A (dgemv 'T', its 3-column path): fma(a2, v2, fma(a0, v0, a1 v1));
