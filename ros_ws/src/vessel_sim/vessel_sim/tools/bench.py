@@ -266,8 +266,10 @@ def fleet(duration=60.0):
 
 
 def startup():
-    """The wall time of a 0.5 s scenario (start-up and shutdown dominate), plots included."""
-    print('== start-up: scripts/run rov_station_keeping --set duration=0.5')
+    """The wall time of a 0.5 s scenario through scripts/run (start-up and shutdown dominate):
+    the set-up check, the graph, the summary and its plots included."""
+    print('== start-up: scripts/run rov_station_keeping --set duration=0.5 '
+          '(the set-up check, the graph and the plots included)')
     times = []
     for _ in range(3):
         with tempfile.TemporaryDirectory() as out:
@@ -277,7 +279,7 @@ def startup():
                            stdout=subprocess.DEVNULL)
             times.append(time.monotonic() - t0)
     spread = ', '.join(f'{t:.2f}' for t in times)
-    print(f'0.5 s scenario: {min(times):.2f} s wall (best of 3; {spread})')
+    print(f'0.5 s scenario, set-up check included: {min(times):.2f} s wall (best of 3; {spread})')
 
 
 CAMPAIGN = ['rov_station_keeping', '--library', '--seeds', '1-20', '--set', 'duration=30',

@@ -5,9 +5,11 @@ import time
 
 
 class Progress:
-    def __init__(self, duration, label='simulated'):
+    def __init__(self, duration, label='simulated', started=None):
+        """`started()`: called once, at the first update (the run is stepping)."""
         self.duration = float(duration)
         self.label = label
+        self.started = started
         self.t0 = time.monotonic()
         self.last_line = self.t0
         self.bar = None
@@ -19,6 +21,9 @@ class Progress:
         self.sim = 0.0
 
     def update(self, sim_seconds):
+        if self.started is not None:
+            self.started, started = None, self.started
+            started()
         if sim_seconds <= self.sim:
             return
         self.sim = sim_seconds

@@ -8,8 +8,8 @@ the world and the recorder (in the plant's process, taking its outputs without D
 scenario's controllers (one container). This process publishes the
 scenario's setpoints (transient local, stamped with their activation time) and takes part in the
 lockstep start-up as their publisher; the plant starts once every participant is ready
-(docs/lockstep.md) and runs its duration; then the others are stopped with SIGINT and the
-metrics and plots are computed from the bag. With --library the same closed loop runs without
+(docs/lockstep.md) and runs its duration, then exits once its bag is closed; the others are
+stopped with SIGINT while the metrics and plots are computed from the bag. With --library the same closed loop runs without
 ROS in this process (runtime/library.py) and writes the same bag.
 """
 import argparse
@@ -58,11 +58,17 @@ def stop_process(proc, sig=signal.SIGINT, timeout=10.0):
 
 
 class Graph:
-    """The child processes of one run, their logs, and an orderly shutdown."""
+    """The child processes of one run, their logs, and an orderly shutdown. A thread waits for
+    each process to exit (without reaping it: Popen does), so that its exit wakes at once
+    whatever waits for it: no polling."""
 
     def __init__(self, out_dir):
         self.out_dir = out_dir
         self.procs = []
+        self._exited = {}           # pid -> Event set when the process has exited
+        self._interrupted = set()   # pids sent SIGINT
+        self._lock = threading.Lock()
+        self._wake = None           # while spin() runs: wakes its executor
 
     def start(self, label, package, executable, args):
         log = open(os.path.join(self.out_dir, 'logs', f'{label}.log'), 'w')
@@ -71,17 +77,47 @@ class Graph:
         log.flush()
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
         self.procs.append((label, proc, log))
+        self._exited[proc.pid] = threading.Event()
+        threading.Thread(target=self._watch, args=(proc.pid,), daemon=True).start()
         return proc
 
-    def stop(self, timeout=10.0):
-        """SIGINT to all at once (they shut down in parallel), then the kill after `timeout`."""
+    def _watch(self, pid):
+        try:
+            os.waitid(os.P_PID, pid, os.WEXITED | os.WNOWAIT)
+        except ChildProcessError:       # already reaped by a poll()
+            pass
+        self._exited[pid].set()
+        with self._lock:
+            if self._wake is not None:
+                self._wake()
+
+    def spin(self, executor, proc):
+        """Spin `executor` until `proc` exits or another process fails."""
+        with self._lock:
+            self._wake = lambda: executor.create_task(_nothing)   # wakes its spin_once
+        try:
+            while proc.poll() is None and not self.failed():
+                executor.spin_once(timeout_sec=1.0)     # (no timeout: the EventsExecutor spins)
+        finally:
+            with self._lock:
+                self._wake = None
+
+    def interrupt(self):
+        """SIGINT to every process still running (a node's clean shutdown), once: they shut
+        down in parallel."""
         for _, proc, _ in self.procs:
-            if proc.poll() is None:
+            if proc.pid not in self._interrupted and proc.poll() is None:
                 proc.send_signal(signal.SIGINT)
+                self._interrupted.add(proc.pid)
+
+    def stop(self, timeout=10.0):
+        """interrupt(), then wait for each, killing any still running after `timeout`."""
+        self.interrupt()
         deadline = time.monotonic() + timeout
-        for _, proc, _ in self.procs:
-            stop_process(proc, timeout=max(0.0, deadline - time.monotonic()))
-        for _, _, log in self.procs:
+        for _, proc, log in self.procs:
+            if not self._exited[proc.pid].wait(max(0.0, deadline - time.monotonic())):
+                proc.kill()
+            proc.wait()
             log.close()
 
     def failed(self):
@@ -95,6 +131,10 @@ class Graph:
             lines = [line.strip() for line in f.read().splitlines()[1:] if line.strip()]
         named = [line for line in lines if 'invalid parameter' in line]
         return (named or lines or [''])[-1]
+
+
+def _nothing():
+    pass
 
 
 class SetpointPublisher:
@@ -169,41 +209,42 @@ def recorder_args(out_dir, namespaces):
     return ros_args('/', recorder_parameters(os.path.join(out_dir, 'bag'), namespaces))
 
 
-def run(world, out_dir, external_nodes=False):
-    """Run the world's graph; `external_nodes`: its controllers are started elsewhere (another
-    host), so they are waited for but not started here."""
-    import rclpy
-    from ..nodes.common import make_executor, ros_init
+def run(world, out_dir, graph, external_nodes=False, started=None):
+    """Run the world's graph in `graph` (a Graph of out_dir), until the plant has finished and
+    closed its bag; the others are then sent SIGINT (graph.stop() waits for them).
+    `external_nodes`: the controllers are started elsewhere (another host), so they are waited
+    for but not started here; `started()`: called once the plant steps."""
     os.makedirs(os.path.join(out_dir, 'logs'), exist_ok=True)
     with open(os.path.join(out_dir, 'scenario.yaml'), 'w') as f:
         yaml.safe_dump(to_file(world), f, sort_keys=False)
-    graph = Graph(out_dir)
+    wall0 = time.monotonic()
+    # The processes first, this one's own ROS set-up while they start: the plant's start-up
+    # (imports, the models' compiled equations) is the longest path of a short run.
+    params = write_plant_params(world, os.path.join(out_dir, 'logs', 'plant_params.yaml'),
+                                bag=os.path.join(out_dir, 'bag'))
+    plant = graph.start('plant', 'vessel_sim', 'plant', ['--ros-args', '--params-file', params])
+    if any(v['nodes'] for v in world['vessels']) and not external_nodes:
+        params = write_container_params(world, os.path.join(out_dir, 'logs',
+                                                            'controllers_params.yaml'))
+        graph.start('controllers', 'vessel_sim', 'container',
+                    ['--ros-args', '--params-file', params])
+    import rclpy
+    from ..nodes.common import make_executor, ros_init
     ros_init()
     node = rclpy.create_node(RUNNER)
     executor = make_executor()
     executor.add_node(node)
-    progress = Progress(world['duration'])
-    wall0 = time.monotonic()
+    progress = Progress(world['duration'], started=started)
     try:
-        namespaces = [namespace(v) for v in world['vessels']]
-        # the plant first: it takes the longest to start (the models); it waits for the others
-        params = write_plant_params(world, os.path.join(out_dir, 'logs', 'plant_params.yaml'),
-                                    bag=os.path.join(out_dir, 'bag'))
-        plant = graph.start('plant', 'vessel_sim', 'plant', ['--ros-args', '--params-file', params])
-        if any(v['nodes'] for v in world['vessels']) and not external_nodes:
-            params = write_container_params(world, os.path.join(out_dir, 'logs',
-                                                                'controllers_params.yaml'))
-            graph.start('controllers', 'vessel_sim', 'container',
-                        ['--ros-args', '--params-file', params])
         SetpointPublisher(node, world)
-        watch_ticks(node, namespaces, progress)
-        while plant.poll() is None and not graph.failed():
-            executor.spin_once(timeout_sec=0.1)
+        watch_ticks(node, [namespace(v) for v in world['vessels']], progress)
+        graph.spin(executor, plant)
         failed = graph.failed()
         wall = time.monotonic() - wall0
     finally:
         progress.close()
-        graph.stop()
+        graph.interrupt()
+        executor.shutdown()     # it holds the node: this frees the DDS participant now
         node.destroy_node()
         rclpy.try_shutdown()
     if failed:
@@ -212,6 +253,23 @@ def run(world, out_dir, external_nodes=False):
                   f'  (log: {out_dir}/logs/{label}.log)', file=sys.stderr)
         raise SystemExit(1)
     return os.path.join(out_dir, 'bag'), wall
+
+
+def run_and_summarise(world, out_dir, external_nodes=False):
+    """run(), then summarise() from its bag while the other processes shut down; returns
+    (summary, wall). What the summary imports (matplotlib: half a second) loads in a thread
+    once the plant steps: until then, the processes' start-up takes both cores."""
+    modules = ['vessel_sim.bag.series'] + (
+        ['vessel_sim.plots.figure'] if any(v['plots'] for v in world['vessels']) else [])
+    preload = threading.Thread(target=lambda: [importlib.import_module(m) for m in modules],
+                               daemon=True)
+    graph = Graph(out_dir)
+    try:
+        bag, wall = run(world, out_dir, graph, external_nodes, started=preload.start)
+        from ..bag.series import read_series
+        return summarise(world, read_series(bag), out_dir, wall), wall
+    finally:
+        graph.stop()
 
 
 def run_library(world, out_dir, bag=True, deadline=None, show_progress=True):
@@ -307,15 +365,9 @@ def main(argv=None):
     os.makedirs(out_dir, exist_ok=True)
     if a.library:
         series, wall = run_library(world, out_dir)
+        summary = summarise(world, series, out_dir, wall)
     else:
-        # the summary's plotting library loads (half a second) while the graph runs
-        if any(v['plots'] for v in world['vessels']):
-            threading.Thread(target=importlib.import_module, args=('vessel_sim.plots.figure',),
-                             daemon=True).start()
-        bag, wall = run(world, out_dir, a.external_nodes)
-        from ..bag.series import read_series
-        series = read_series(bag)
-    summary = summarise(world, series, out_dir, wall)
+        summary, wall = run_and_summarise(world, out_dir, a.external_nodes)
     for name, entry in summary['vessels'].items():
         prefix = f'{name}.' if len(summary['vessels']) > 1 else ''
         for k, v in (entry.get('metrics') or {}).items():
@@ -325,5 +377,14 @@ def main(argv=None):
     return 0
 
 
+def exit_now(code):
+    """End the process once everything is written and closed: without the interpreter's
+    teardown (matplotlib's, numpy's modules) and the exit handler of Fast DDS, whose
+    DomainParticipantFactory destructor sleeps 100 ms; neither has anything left to do."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+
+
 if __name__ == '__main__':
-    sys.exit(main())
+    exit_now(main())
