@@ -9,8 +9,8 @@ scenario's controllers (one container). This process publishes the
 scenario's setpoints (transient local, stamped with their activation time) and takes part in the
 lockstep start-up as their publisher; the plant starts once every participant is ready
 (docs/lockstep.md) and runs its duration, then exits once its bag is closed; the others are
-stopped with SIGINT while the metrics and plots are computed from the bag. With --library the same closed loop runs without
-ROS in this process (runtime/library.py) and writes the same bag.
+stopped with SIGINT while the metrics and plots are computed from the bag. With --library the
+same closed loop runs without ROS in this process (runtime/library.py) and writes the same bag.
 """
 import argparse
 import datetime
