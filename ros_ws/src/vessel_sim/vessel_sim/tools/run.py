@@ -259,8 +259,8 @@ def run_and_summarise(world, out_dir, external_nodes=False):
     """run(), then summarise() from its bag while the other processes shut down; returns
     (summary, wall). What the summary imports (matplotlib: half a second) loads in a thread
     once the plant steps: until then, the processes' start-up takes both cores."""
-    modules = ['vessel_sim.bag.series'] + (
-        ['vessel_sim.plots.figure'] if any(v['plots'] for v in world['vessels']) else [])
+    modules = ['vessel_sim.bag.series'] + [ref.split(':')[0] for v in world['vessels']
+                                           for ref in (v['metrics'], v['plots']) if ref]
     preload = threading.Thread(target=lambda: [importlib.import_module(m) for m in modules],
                                daemon=True)
     graph = Graph(out_dir)
