@@ -1,6 +1,6 @@
 """What keeps a short scripts/run short: the runner's processes wake it at their exit (no poll),
 its shutdown signals each once and kills the one that ignores it, the summary's imports wait for
-the plant's first tick, and the set-up leaves the packages' bytecode and the wheels' library path
+the plant to be up, and the set-up leaves the packages' bytecode and the wheels' library path
 in place (tools/run.py, tools/progress.py, scripts/setup, scripts/env.sh)."""
 import importlib.util
 import os
@@ -10,11 +10,12 @@ import struct
 import subprocess
 import sys
 import time
+from types import SimpleNamespace
 
 import pytest
 
 from vessel_sim.tools import run as run_tool
-from vessel_sim.tools.progress import Progress
+from vessel_sim.tools.progress import watch_ticks
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PACKAGES = [os.path.join(ROOT, 'ros_ws', 'src', 'vessel_sim', 'vessel_sim'),
@@ -88,14 +89,28 @@ def test_stop_interrupts_each_once_and_kills_what_ignores_it(graph, tmp_path):
     assert all(log.closed for _, _, log in graph.procs)
 
 
-def test_started_is_called_once_at_the_first_update():
-    calls = []
-    progress = Progress(1.0, started=lambda: calls.append(1))
+def test_the_plant_is_up_at_its_first_announcement_and_only_then():
+    """watch_ticks calls `heard` once, at the first coordinator announcement, before any tick;
+    the others' announcements do not count."""
+    callbacks, calls, ticks = [], [], []
+
+    class Node:
+        def create_subscription(self, msg_type, topic, callback, qos):
+            callbacks.append(callback)
+
+    class Progress:
+        def update(self, t):
+            ticks.append(t)
+
+    watch_ticks(Node(), ['/rov'], Progress(), heard=lambda: calls.append(len(ticks)))
+    announce, = callbacks
+    announce(SimpleNamespace(coordinator=False, stamp_ns=-1))
     assert calls == []
-    progress.update(0.0)
-    progress.update(0.5)
-    progress.close()
-    assert calls == [1]
+    announce(SimpleNamespace(coordinator=True, stamp_ns=-1))
+    announce(SimpleNamespace(coordinator=True, stamp_ns=0))
+    announce(SimpleNamespace(coordinator=True, stamp_ns=10_000_000))
+    assert calls == [0]
+    assert ticks == [0.0, 0.01]
 
 
 def _pyc_is_current(path):

@@ -209,11 +209,12 @@ def recorder_args(out_dir, namespaces):
     return ros_args('/', recorder_parameters(os.path.join(out_dir, 'bag'), namespaces))
 
 
-def run(world, out_dir, graph, external_nodes=False, started=None):
+def run(world, out_dir, graph, external_nodes=False, plant_up=None):
     """Run the world's graph in `graph` (a Graph of out_dir), until the plant has finished and
     closed its bag; the others are then sent SIGINT (graph.stop() waits for them).
     `external_nodes`: the controllers are started elsewhere (another host), so they are waited
-    for but not started here; `started()`: called once the plant steps."""
+    for but not started here; `plant_up()`: called once the plant has started up (its first
+    lockstep announcement)."""
     os.makedirs(os.path.join(out_dir, 'logs'), exist_ok=True)
     with open(os.path.join(out_dir, 'scenario.yaml'), 'w') as f:
         yaml.safe_dump(to_file(world), f, sort_keys=False)
@@ -234,10 +235,10 @@ def run(world, out_dir, graph, external_nodes=False, started=None):
     node = rclpy.create_node(RUNNER)
     executor = make_executor()
     executor.add_node(node)
-    progress = Progress(world['duration'], started=started)
+    progress = Progress(world['duration'])
     try:
         SetpointPublisher(node, world)
-        watch_ticks(node, [namespace(v) for v in world['vessels']], progress)
+        watch_ticks(node, [namespace(v) for v in world['vessels']], progress, plant_up)
         graph.spin(executor, plant)
         failed = graph.failed()
         wall = time.monotonic() - wall0
@@ -258,14 +259,15 @@ def run(world, out_dir, graph, external_nodes=False, started=None):
 def run_and_summarise(world, out_dir, external_nodes=False):
     """run(), then summarise() from its bag while the other processes shut down; returns
     (summary, wall). What the summary imports (matplotlib: half a second) loads in a thread
-    once the plant steps: until then, the processes' start-up takes both cores."""
+    once the plant has started up: before, the three processes' start-up takes both cores;
+    after, the plant loads its compiled equations on one."""
     modules = ['vessel_sim.bag.series'] + [ref.split(':')[0] for v in world['vessels']
                                            for ref in (v['metrics'], v['plots']) if ref]
     preload = threading.Thread(target=lambda: [importlib.import_module(m) for m in modules],
                                daemon=True)
     graph = Graph(out_dir)
     try:
-        bag, wall = run(world, out_dir, graph, external_nodes, started=preload.start)
+        bag, wall = run(world, out_dir, graph, external_nodes, plant_up=preload.start)
         from ..bag.series import read_series
         return summarise(world, read_series(bag), out_dir, wall), wall
     finally:
