@@ -7,9 +7,12 @@
 - QoS profiles of the graph.
 """
 import array
+import gc
 import os
 import signal
 import sys
+import threading
+import weakref
 
 import rclpy
 import yaml
@@ -201,5 +204,23 @@ def run(factory, args=None, spin=None, errors=None, prog=None):
 
 
 def run_node(factory, args=None, spin=None, errors=None):
-    """Console-script entry point: run(...) and exit with its code."""
-    sys.exit(run(factory, args=args, spin=spin, errors=errors))
+    """Console-script entry point: run(...) and exit with its code. Once the node is gone (with
+    its last ROS node goes the process's DDS participant, which tells the others it has left)
+    and no other thread works, the process ends at once: the interpreter's teardown and the exit
+    handler of Fast DDS, whose DomainParticipantFactory destructor sleeps 100 ms, have nothing
+    left to do and would only delay whoever waits for the node (scripts/run for the plant)."""
+    made = []
+
+    def make():
+        node = factory()
+        made.append(weakref.ref(node))
+        return node
+    code = run(make, args=args, spin=spin, errors=errors)
+    gc.unfreeze()       # a node that froze its start-up objects (the plant) is among them
+    gc.collect()        # its reference cycles, and the executor they hold with its ROS nodes
+    sys.stdout.flush()
+    sys.stderr.flush()
+    if made and made[0]() is None and all(t.daemon for t in threading.enumerate()
+                                          if t is not threading.main_thread()):
+        os._exit(code)
+    sys.exit(code)
