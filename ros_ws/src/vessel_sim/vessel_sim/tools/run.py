@@ -248,6 +248,7 @@ def run(world, out_dir, graph, external_nodes=False, plant_up=None):
         executor.shutdown()     # it holds the node: this frees the DDS participant now
         node.destroy_node()
         rclpy.try_shutdown()
+        del executor            # and with it a wake-up task left queued, while Python is whole
     if failed:
         for label, code in failed:
             print(f'{label} exited with code {code}: {graph.error_line(label)}\n'
@@ -389,4 +390,8 @@ def exit_now(code):
 
 
 if __name__ == '__main__':
-    exit_now(main())
+    try:
+        status = main()
+    except SystemExit as stop:       # a failed run, its processes stopped and reported
+        status = stop.code
+    exit_now(status if isinstance(status, int) else 1)
