@@ -1,17 +1,57 @@
 """Progress of a long run on the terminal: simulated time, real-time factor and time left (a
-tqdm bar on a terminal, one line a minute otherwise)."""
+tqdm bar on a terminal, one line a minute otherwise); and the run's simulated time so far in a
+small file of its logs (`logs/sim_time`), which a campaign's client reads while the case runs."""
+import os
 import sys
 import time
 
+SIM_TIME = 'sim_time'       # in a run's logs/: its simulated time so far [s]
+
+
+def sim_time_path(out_dir):
+    return os.path.join(out_dir, 'logs', SIM_TIME)
+
+
+class SimTimeFile:
+    """A run's simulated time [s] in a file, rewritten at most every `every` s of wall time
+    (a run reports every simulated second, a fast one hundreds of times a wall second) and
+    replaced atomically, so a reader sees the last value or the one before, never a part."""
+
+    def __init__(self, path, every=0.5):
+        self.path, self.every = path, every
+        self.last = -float('inf')
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+
+    def update(self, sim_seconds, force=False):
+        if force or time.monotonic() - self.last >= self.every:
+            self.last = time.monotonic()
+            tmp = f'{self.path}.tmp'
+            with open(tmp, 'w') as f:
+                f.write(f'{sim_seconds:.3f}\n')
+            os.replace(tmp, self.path)
+
+
+def read_sim_time(path):
+    """The simulated time a run's file holds, 0 when there is none yet."""
+    try:
+        with open(path) as f:
+            return float(f.read())
+    except (OSError, ValueError):
+        return 0.0
+
 
 class Progress:
-    def __init__(self, duration, label='simulated'):
+    """`show`: on the terminal; `record`: also into that SimTimeFile path."""
+
+    def __init__(self, duration, label='simulated', show=True, record=None):
         self.duration = float(duration)
         self.label = label
+        self.show = show
+        self.record = SimTimeFile(record) if record else None
         self.t0 = time.monotonic()
         self.last_line = self.t0
         self.bar = None
-        if sys.stderr.isatty():
+        if show and sys.stderr.isatty():
             from tqdm import tqdm
             self.bar = tqdm(total=round(self.duration, 3), unit=' s', desc=label,
                             bar_format='{desc}: {n:.1f}/{total:.1f} s |{bar}| {percentage:3.0f}%'
@@ -22,6 +62,10 @@ class Progress:
         if sim_seconds <= self.sim:
             return
         self.sim = sim_seconds
+        if self.record:
+            self.record.update(sim_seconds)
+        if not self.show:
+            return
         wall = time.monotonic() - self.t0
         rtf = sim_seconds / wall if wall > 0 else 0.0
         if self.bar is not None:
@@ -35,6 +79,8 @@ class Progress:
                   f'about {left / 60:.1f} min left', file=sys.stderr, flush=True)
 
     def close(self):
+        if self.record:
+            self.record.update(self.sim, force=True)
         if self.bar is not None:
             self.bar.close()
 

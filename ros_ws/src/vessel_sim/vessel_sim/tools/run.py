@@ -28,7 +28,7 @@ import yaml
 
 from ..scenario import list_scenarios, load_scenario, namespace, node_name, node_parameters, \
     ros_value, to_file, vessel_parameters, vessel_view, world_parameters
-from .progress import Progress, watch_ticks
+from .progress import Progress, sim_time_path, watch_ticks
 from .ros2run import executable_path
 
 DEFAULT_SCENARIO = 'rov_station_keeping'
@@ -182,7 +182,7 @@ def run(world, out_dir, external_nodes=False):
     node = rclpy.create_node(RUNNER)
     executor = make_executor()
     executor.add_node(node)
-    progress = Progress(world['duration'])
+    progress = Progress(world['duration'], record=sim_time_path(out_dir))
     wall0 = time.monotonic()
     try:
         namespaces = [namespace(v) for v in world['vessels']]
@@ -216,7 +216,8 @@ def run(world, out_dir, external_nodes=False):
 
 def run_library(world, out_dir, bag=True, deadline=None, show_progress=True):
     """The world's closed loop in this process (runtime/library.py); returns (series, wall):
-    its measures' columns as recorded in memory (bag/columns.py), and the wall time."""
+    its measures' columns as recorded in memory (bag/columns.py), and the wall time. Its
+    simulated time goes to the terminal (`show_progress`) and to out_dir/logs/sim_time."""
     from ..bag.columns import Columns
     from ..runtime import library
     os.makedirs(out_dir, exist_ok=True)
@@ -224,13 +225,12 @@ def run_library(world, out_dir, bag=True, deadline=None, show_progress=True):
         yaml.safe_dump(to_file(world), f, sort_keys=False)
     wall0 = time.monotonic()
     columns = Columns()
-    progress = Progress(world['duration']) if show_progress else None
+    progress = Progress(world['duration'], show=show_progress, record=sim_time_path(out_dir))
     try:
         library.run(world, out_dir, bag=bag, columns=columns, deadline=deadline,
-                    progress=progress and (lambda t_ns: progress.update(t_ns * 1e-9)))
+                    progress=lambda t_ns: progress.update(t_ns * 1e-9))
     finally:
-        if progress:
-            progress.close()
+        progress.close()
     return columns.series(), time.monotonic() - wall0
 
 

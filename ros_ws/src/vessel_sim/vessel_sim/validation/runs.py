@@ -84,7 +84,8 @@ def run_all(keys, out_dir, root, library=False, workers=None, timeout=0.0, progr
                                                          'log_tail': f'{type(e).__name__}: {e}'})
     failed = len(runs)
     rows = engine.run_many([c for _, c in campaigns], root, workers,
-                           progress=(lambda done, total: progress(failed + done, len(keys)))
+                           progress=(lambda done, total, *sim:
+                                     progress(failed + done, len(keys), *sim))
                            if progress else None)
     for ((scenario, sets), _), found in zip(campaigns, rows):
         runs[scenario, sets] = Run(scenario, sets, found[0])
