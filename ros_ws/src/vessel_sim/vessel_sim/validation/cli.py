@@ -7,8 +7,9 @@ Runs every scenario the selected rows need through the campaign engine (graph ca
 cases with --library; one case per distinct scenario and overrides, in parallel), evaluates the
 rows (ros_ws/src/vessel_sim/validation/*.yaml) and writes DIR/validation.json, report.md,
 report.html and plots/. PATTERN is a glob on the row ids and scenario names (a plain word
-matches as a substring). Exit code 0 when every row ran, 1 when a run crashed or a row could not
-be measured, and with --strict also 1 on any failed row; 2 on bad arguments.
+matches as a substring; the siblings of the rows it selects come with them). Exit code 0 when
+every row ran and every fail or lost row has its cause; 1 when a run crashed, a row could not be
+measured or a row's cause is open, and with --strict also on any failed row; 2 on bad arguments.
 """
 import argparse
 import datetime
@@ -19,7 +20,7 @@ import time
 from ..campaign.engine import git_commit, terminal_progress
 from ..models.base import ParameterError
 from . import report, runs as runs_mod
-from .judge import evaluate
+from .judge import evaluate, settle
 from .statements import VESSELS, load_rows, runs_needed, selected
 
 
@@ -52,7 +53,7 @@ def main(argv=None):
           file=sys.stderr)
     runs = runs_mod.run_all(keys, out, root, library=a.library, workers=a.workers,
                             timeout=a.case_timeout, progress=terminal_progress('runs'))
-    results = [evaluate(r, runs) for r in rows]
+    results = settle([evaluate(r, runs) for r in rows])
     doc = {'version': git_commit(root),
            'date': datetime.datetime.now().isoformat(timespec='seconds'),
            'mode': 'library' if a.library else 'graph', 'only': a.only, 'strict': a.strict,
@@ -72,12 +73,21 @@ def main(argv=None):
     doc['wall_time_s'] = round(time.monotonic() - t0, 1)
     report.write(doc, out)
     c = doc['counts']
-    print(f"{c['total']} rows: {c['pass']} pass, {c['fail']} fail, {c['lost']} lost, "
-          f"{c['error']} error; {len(keys)} runs in {doc['wall_time_s']:.0f} s wall; "
+    print(f"{report.verdict_line(c)}; {len(keys)} runs in {doc['wall_time_s']:.0f} s wall; "
           f"version {doc['version']}")
+    for r in results:
+        if r['cause'] and r['cause']['kind'] == 'open':
+            print(f"open: {r['id']} ({r['status']}): {r['cause'].get('evidence', '')}",
+                  file=sys.stderr)
     print(out)
-    crashed = any(r.status != 'ok' for r in runs.values()) or c['error'] > 0
-    return 1 if crashed or (a.strict and c['fail'] > 0) else 0
+    return exit_code(c, any(r.status != 'ok' for r in runs.values()), a.strict)
+
+
+def exit_code(counts, crashed, strict):
+    """1 when a run crashed, a row could not be measured or a cause is open (and with strict
+    on any failed row), else 0."""
+    return 1 if crashed or counts['error'] or counts['open'] or (strict and counts['fail']) \
+        else 0
 
 
 if __name__ == '__main__':

@@ -1,5 +1,6 @@
-"""A row's measured value (from its runs' summaries or an extractor) and its verdict: pass, fail,
-lost (listed, never judged) or error (its run crashed or its extractor failed). No ROS."""
+"""A row's measured value (from its runs' summaries or an extractor), its verdict: pass, fail,
+lost (listed, never judged) or error (its run crashed or its extractor failed), and for a fail
+or lost row its cause (statements.py; `open` when it names none). No ROS."""
 import math
 import traceback
 
@@ -101,9 +102,40 @@ def judge(row, measured, unit):
     return bool(ok), ', '.join(parts)
 
 
+UNEXPLAINED = {'kind': 'open', 'evidence': 'the row names no cause'}
+
+
 def evaluate(row, runs):
-    """The row's result: everything of the row plus measured, unit, status, allowed, error and
-    the stand-in's verdict for a lost row."""
+    """The row's result: everything of the row plus measured, unit, status, allowed, error,
+    cause and the stand-in's verdict for a lost row."""
+    out = _evaluate(row, runs)
+    out['cause'] = (dict(row.get('cause') or UNEXPLAINED)
+                    if out['status'] in ('fail', 'lost') else None)
+    return out
+
+
+def settle(results):
+    """A source-inconsistent row stands on its sibling: when the sibling neither passes nor has a
+    cause that stands (or was not measured), the row's cause is open. Returns `results`."""
+    by_id = {r['id']: r for r in results}
+
+    def stands(rid):
+        r = by_id.get(rid)
+        if r is None or r['status'] in ('pass', 'error'):
+            return r is not None and r['status'] == 'pass'
+        cause = r['cause']
+        return cause['kind'] != 'open' and (cause['kind'] != 'source-inconsistent'
+                                            or stands(cause['sibling']))
+    for r in results:
+        cause = r['cause']
+        if cause and cause['kind'] == 'source-inconsistent' and not stands(cause['sibling']):
+            r['cause'] = dict(cause, kind='open', evidence=(
+                f"its sibling {cause['sibling']} neither passes nor has a cause that stands; "
+                f"{cause['evidence']}"))
+    return results
+
+
+def _evaluate(row, runs):
     out = {k: row.get(k) for k in ('id', 'vessel', 'statement', 'source', 'scenario', 'set',
                                    'measure', 'expected', 'tolerance', 'reason')}
     out['lost'] = bool(row.get('lost'))

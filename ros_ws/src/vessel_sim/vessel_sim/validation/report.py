@@ -1,26 +1,49 @@
-"""The validation's outputs: validation.json (every row's result), report.md and report.html (a
-table per vessel, the wall time, the project version, plots: each vessel's measured against
-expected in tolerance units, and the time histories the runs drew from their bags). The HTML is
-standalone: inline style, images by relative path, no script."""
+"""The validation's outputs: validation.json (every row's result), report.md and report.html (at
+the head the rows counted by verdict and cause per vessel; a table per vessel, each fail or lost
+row with its cause and evidence; the wall time, the project version, plots: each vessel's
+measured against expected in tolerance units, and the time histories the runs drew from their
+bags). The HTML is standalone: inline style, images by relative path, no script."""
 import html
 import json
 import math
 import os
 import shutil
 
-from .statements import VESSELS, is_number
+from .statements import CAUSES, VESSELS, is_number
 
 STATUSES = ('pass', 'fail', 'lost', 'error')
+# the causes a verdict can have (a lost row's figure is lost: substitute, or not yet explained)
+VERDICT_CAUSES = {'fail': CAUSES, 'lost': ('substitute', 'open')}
 TITLES = {'rov': 'Inspection ROV', 'submarine': 'Submarine', 'ship': 'Container ship',
           'hydrofoil': 'Hydrofoil'}
 
 
 def counts(results):
+    """Rows by verdict, the fail and lost rows by cause, and how many are open."""
     out = {s: 0 for s in STATUSES}
+    causes = {v: {c: 0 for c in kinds} for v, kinds in VERDICT_CAUSES.items()}
     for r in results:
         out[r['status']] += 1
-    out['total'] = len(results)
+        if r['status'] in causes:
+            causes[r['status']][r['cause']['kind']] += 1
+    out.update(total=len(results), causes=causes,
+               open=sum(c['open'] for c in causes.values()))
     return out
+
+
+def count_columns():
+    """(verdict, cause or None) of the head's count table, after the vessel and its rows."""
+    return [('pass', None)] + [(v, c) for v, kinds in VERDICT_CAUSES.items() for c in kinds] + \
+        [('error', None)]
+
+
+def count_cells(c):
+    return [c[v] if cause is None else c['causes'][v][cause] for v, cause in count_columns()]
+
+
+def verdict_line(c):
+    return (f"{c['total']} rows: {c['pass']} pass, {c['fail']} fail, {c['lost']} lost, "
+            f"{c['error']} error; {c['open']} open")
 
 
 def deviation(r):
@@ -73,6 +96,12 @@ def _fmt(v):
     return str(v)
 
 
+def cause_parts(cause):
+    """(kind, evidence, substitute, docs, sibling) of a cause, '' where it has none."""
+    return tuple(cause.get(k) or '' for k in ('kind', 'evidence', 'substitute', 'docs',
+                                              'sibling'))
+
+
 def row_cells(r):
     """(statement, source, expected, tolerance and reason, measured, result) as plain text."""
     src = r['source']
@@ -91,24 +120,52 @@ def _md_escape(text):
     return str(text).replace('|', '\\|').replace('\n', ' ')
 
 
+INTRO = ('Expected values and tolerances come from `ros_ws/src/vessel_sim/validation/`, fixed '
+         'before the first measurement. A lost row is listed with the measured value for '
+         'reference, never judged; its stand-in, where one exists, is judged separately. Every '
+         'fail or lost row names its cause: source-inconsistent (the source contradicts itself; '
+         'its sibling row computes the figure from the source\'s own equations and is judged on '
+         'it), substitute (the source\'s data are lost; what stands in), model-departure (a '
+         'documented limit of the model) or open (not yet explained).')
+
+
+def count_header():
+    return ['vessel', 'rows'] + [v if c is None else f'{v}: {c}' for v, c in count_columns()]
+
+
+def count_rows(doc):
+    """[(label, counts)] of the vessels with rows, then all."""
+    return [(TITLES[v], doc['vessels'][v]) for v in VESSELS if doc['vessels'][v]['total']] + \
+        [('all', doc['counts'])]
+
+
+def _md_cause(r, docs_root):
+    kind, evidence, substitute, docs, sib = map(_md_escape, cause_parts(r['cause']))
+    text = f'{kind}: {evidence}'
+    if substitute:
+        text += f' Substitute: {substitute}.'
+    if docs:
+        text += f' [{docs}]({docs_root}/{docs})'
+    if sib:
+        text += f' Sibling: `{sib}`.'
+    return text
+
+
 def write_markdown(doc, path):
     lines = ['# Validation report', '',
              f"Project version `{doc['version']}`, {doc['mode']} runs, wall time "
-             f"{doc['wall_time_s']:.0f} s ({len(doc['runs'])} runs, {doc['counts']['total']} "
-             f"rows: {doc['counts']['pass']} pass, {doc['counts']['fail']} fail, "
-             f"{doc['counts']['lost']} lost, {doc['counts']['error']} error)."
+             f"{doc['wall_time_s']:.0f} s ({len(doc['runs'])} runs, "
+             f"{verdict_line(doc['counts'])})."
              + (f" Rows selected by `--only {doc['only']}`." if doc['only'] else ''), '',
-             'Expected values and tolerances come from `ros_ws/src/vessel_sim/validation/`, fixed '
-             'before the first measurement. A lost row is listed with the measured value for '
-             'reference, never judged; its stand-in, where one exists, is judged separately.', '']
+             '| ' + ' | '.join(count_header()) + ' |', '|---' * len(count_header()) + '|']
+    for label, c in count_rows(doc):
+        lines.append(f'| {label} | {c["total"]} | ' + ' | '.join(map(str, count_cells(c))) + ' |')
+    lines += ['', INTRO, '']
     for vessel in VESSELS:
         rows = [r for r in doc['rows'] if r['vessel'] == vessel]
         if not rows:
             continue
-        c = doc['vessels'][vessel]
-        lines += [f'## {TITLES[vessel]}', '',
-                  f"{c['total']} rows: {c['pass']} pass, {c['fail']} fail, {c['lost']} lost, "
-                  f"{c['error']} error.", '']
+        lines += [f'## {TITLES[vessel]}', '', verdict_line(doc['vessels'][vessel]) + '.', '']
         plot = doc['plots'].get(vessel)
         if plot:
             lines += [f'![{vessel}: measured against expected]({plot})', '']
@@ -117,8 +174,9 @@ def write_markdown(doc, path):
         for r in rows:
             st, docs, section, exp, tol, reason, meas, res = map(_md_escape, row_cells(r))
             link = f"[{docs}]({doc['docs_root']}/{docs})"
+            cause = f"; {_md_cause(r, doc['docs_root'])}" if r.get('cause') else ''
             lines.append(f"| `{r['id']}` | {st} | {link} ({section}) | {exp} | "
-                         f"{tol}; {reason} | {meas} | **{res}** |")
+                         f"{tol}; {reason} | {meas} | **{res}**{cause} |")
         lines.append('')
     bad = [run for run in doc['runs'] if run['status'] != 'ok']
     if bad:
@@ -140,27 +198,44 @@ td.error{background:#ffe0a0}code{font-size:0.95em}img{max-width:100%;margin:0.3e
 details{margin:0.4em 0}.reason{color:#555}"""
 
 
+def _html_cause(r, docs_root):
+    e = html.escape
+    kind, evidence, substitute, docs, sib = cause_parts(r['cause'])
+    text = f'<br><b>{e(kind)}</b>: {e(evidence)}'
+    if substitute:
+        text += f' Substitute: {e(substitute)}.'
+    if docs:
+        text += f' <a href="{e(docs_root + "/" + docs)}">{e(docs)}</a>'
+    if sib:
+        text += f' Sibling: <a href="#row-{e(sib)}"><code>{e(sib)}</code></a>.'
+    return text
+
+
+def _html_counts(doc):
+    head = ''.join(f'<th>{html.escape(h)}</th>' for h in count_header())
+    body = ''.join(f'<tr><td>{html.escape(label)}</td><td>{c["total"]}</td>'
+                   + ''.join(f'<td>{n}</td>' for n in count_cells(c)) + '</tr>'
+                   for label, c in count_rows(doc))
+    return f'<table class="counts"><tr>{head}</tr>{body}</table>'
+
+
 def write_html(doc, path):
     e = html.escape
-    c = doc['counts']
     out = ['<!DOCTYPE html><html><head><meta charset="utf-8"><title>Validation report</title>',
            f'<style>{STYLE}</style></head><body><h1>Validation report</h1>',
            f"<p>Project version <code>{e(doc['version'])}</code>, {e(doc['mode'])} runs, wall "
-           f"time {doc['wall_time_s']:.0f} s ({len(doc['runs'])} runs, {c['total']} rows: "
-           f"{c['pass']} pass, {c['fail']} fail, {c['lost']} lost, {c['error']} error)."
+           f"time {doc['wall_time_s']:.0f} s ({len(doc['runs'])} runs, "
+           f"{verdict_line(doc['counts'])})."
            + (f" Rows selected by <code>--only {e(doc['only'])}</code>." if doc['only'] else '')
-           + '</p><p>Expected values and tolerances come from '
-           '<code>ros_ws/src/vessel_sim/validation/</code>, fixed before the first measurement. '
-           'A lost row is listed with the measured value for reference, never judged; its '
-           'stand-in, where one exists, is judged separately.</p>']
+           + '</p>', _html_counts(doc),
+           '<p>' + e(INTRO).replace('`ros_ws/src/vessel_sim/validation/`',
+                                    '<code>ros_ws/src/vessel_sim/validation/</code>') + '</p>']
     for vessel in VESSELS:
         rows = [r for r in doc['rows'] if r['vessel'] == vessel]
         if not rows:
             continue
-        v = doc['vessels'][vessel]
-        out.append(f"<h2 id=\"{vessel}\">{e(TITLES[vessel])}</h2><p>{v['total']} rows: "
-                   f"{v['pass']} pass, {v['fail']} fail, {v['lost']} lost, {v['error']} "
-                   'error.</p>')
+        out.append(f"<h2 id=\"{vessel}\">{e(TITLES[vessel])}</h2>"
+                   f"<p>{e(verdict_line(doc['vessels'][vessel]))}.</p>")
         if doc['plots'].get(vessel):
             out.append(f"<img src=\"{e(doc['plots'][vessel])}\" alt=\"{vessel}: measured "
                        'against expected">')
@@ -168,12 +243,14 @@ def write_html(doc, path):
                    '<th>tolerance and reason</th><th>measured</th><th>result</th></tr>')
         for r in rows:
             st, docs, section, exp, tol, reason, meas, res = row_cells(r)
-            out.append(f"<tr><td><code>{e(r['id'])}</code></td><td>{e(st)}</td>"
+            cause = _html_cause(r, doc['docs_root']) if r.get('cause') else ''
+            out.append(f"<tr id=\"row-{e(r['id'])}\"><td><code>{e(r['id'])}</code></td>"
+                       f"<td>{e(st)}</td>"
                        f"<td><a href=\"{e(doc['docs_root'] + '/' + docs)}\">{e(docs)}</a><br>"
                        f"{e(section)}</td>"
                        f"<td>{e(exp)}</td><td>{e(tol)}<br><span class=\"reason\">{e(reason)}"
                        f"</span></td><td>{e(meas)}</td><td class=\"{r['status']}\">{e(res)}"
-                       '</td></tr>')
+                       f'{cause}</td></tr>')
         out.append('</table>')
         histories = [h for h in doc['histories'] if h['vessel'] == vessel]
         if histories:

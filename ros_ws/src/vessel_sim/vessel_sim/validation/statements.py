@@ -1,6 +1,12 @@
 """The validation statements (ros_ws/src/vessel_sim/validation/<vessel>.yaml, schema in its
 README.md): loading, checking, selection by `--only`, values with units, and the runs the rows
-need. No ROS."""
+need. No ROS.
+
+A row that may fail or is lost names its cause: `source-inconsistent` (the source contradicts
+itself; its `sibling` row computes the figure from the source's own equations and is judged on
+it), `substitute` (the source's data are lost; the `substitute` that stands in and its `docs`
+anchor), `model-departure` (a documented limit of the model, its `docs` anchor) or `open` (not
+yet explained); each with its `evidence`."""
 import fnmatch
 import math
 import os
@@ -13,7 +19,12 @@ from ..units import to_si
 
 VESSELS = ('rov', 'submarine', 'ship', 'hydrofoil')
 ROW_KEYS = {'id', 'statement', 'source', 'scenario', 'set', 'measure', 'expected', 'tolerance',
-            'reason', 'lost', 'stand_in'}
+            'reason', 'lost', 'stand_in', 'cause'}
+CAUSES = ('source-inconsistent', 'substitute', 'model-departure', 'open')
+# the keys each cause needs beyond its kind and evidence
+CAUSE_NEEDS = {'source-inconsistent': {'sibling'}, 'substitute': {'substitute', 'docs'},
+               'model-departure': {'docs'}, 'open': set()}
+CAUSE_KEYS = {'kind', 'evidence', 'sibling', 'substitute', 'docs'}
 MEASURE_KEYS = {'key', 'extractor', 'args', 'unit', 'default', 'minus', 'plus', 'ratio'}
 COMBINE = ('minus', 'plus', 'ratio')
 TOLERANCE_KEYS = {'abs', 'rel', 'min', 'max'}
@@ -43,7 +54,29 @@ def load_rows(directory=None):
                 raise ParameterError('id', row['id'], 'unique across the statement files')
             seen.add(row['id'])
             rows.append(dict(row, vessel=vessel))
+    check_siblings(rows)
     return rows
+
+
+def sibling(row):
+    """The id of the row a source-inconsistent row is judged against, else None."""
+    cause = row.get('cause') or {}
+    return cause.get('sibling') if cause.get('kind') == 'source-inconsistent' else None
+
+
+def check_siblings(rows):
+    """Every sibling is another row of the files, and following siblings ends (no cycle)."""
+    by_id = {r['id']: r for r in rows}
+    for r in rows:
+        chain, at = [r['id']], sibling(r)
+        while at is not None:
+            if at not in by_id:
+                raise ParameterError(f"{r['id']}: cause.sibling", at, 'the id of another row')
+            if at in chain:
+                raise ParameterError(f"{r['id']}: cause.sibling", ' -> '.join(chain + [at]),
+                                     'a chain of siblings that ends (no cycle)')
+            chain.append(at)
+            at = sibling(by_id[at])
 
 
 def check_row(row, where):
@@ -74,6 +107,8 @@ def check_row(row, where):
                                            and all(isinstance(s, str) and '=' in s
                                                    for s in row['set'])):
         bad('set', row['set'], "a list of 'key=value' strings")
+    if row.get('cause') is not None:
+        check_cause(row['cause'], bool(row.get('lost')), bad)
     if row.get('lost'):
         if row.get('expected') is not None:
             bad('expected', row['expected'], 'null on a lost row (the figure is lost)')
@@ -95,6 +130,22 @@ def check_row(row, where):
             parse_value(value, f'{where}: {key}')
     if 'rel' in tol and not (isinstance(tol['rel'], (int, float)) and tol['rel'] >= 0):
         bad('tolerance.rel', tol['rel'], 'a fraction >= 0')
+
+
+def check_cause(cause, lost, bad):
+    if not isinstance(cause, dict) or cause.get('kind') not in CAUSES:
+        bad('cause', cause, 'a mapping with kind: ' + ', '.join(CAUSES))
+    kind = cause['kind']
+    for key in sorted(set(cause) - CAUSE_KEYS):
+        bad(f'cause.{key}', cause[key], 'one of ' + ', '.join(sorted(CAUSE_KEYS)))
+    needed = CAUSE_NEEDS[kind] | ({'evidence'} if kind != 'open' else set())
+    for key in sorted(needed):
+        if not isinstance(cause.get(key), str) or not cause[key].strip():
+            bad(f'cause.{key}', cause.get(key), f'a non-empty string for a {kind} cause')
+    if 'docs' in cause and not re.fullmatch(r'docs/[\w.-]+\.md#[\w-]+', str(cause['docs'])):
+        bad('cause.docs', cause['docs'], 'docs/<page>.md#<anchor>')
+    if lost and kind not in ('substitute', 'open'):
+        bad('cause.kind', kind, 'substitute or open on a lost row (its figure is lost)')
 
 
 def parse_value(text, what='value'):
@@ -125,13 +176,20 @@ def convert(value, unit, target):
 
 
 def selected(rows, pattern):
-    """Rows whose id or scenario matches a glob; a pattern without glob characters matches as a
-    substring. None selects every row."""
+    """Rows whose id or scenario matches a glob (a pattern without glob characters matches as a
+    substring; None selects every row), and the siblings they are judged against."""
     if not pattern:
         return list(rows)
     glob = pattern if any(c in pattern for c in '*?[') else f'*{pattern}*'
-    return [r for r in rows if fnmatch.fnmatchcase(r['id'], glob)
-            or (r.get('scenario') and fnmatch.fnmatchcase(r['scenario'], glob))]
+    chosen = {r['id'] for r in rows if fnmatch.fnmatchcase(r['id'], glob)
+              or (r.get('scenario') and fnmatch.fnmatchcase(r['scenario'], glob))}
+    by_id = {r['id']: r for r in rows}
+    for rid in list(chosen):
+        at = sibling(by_id[rid])
+        while at is not None:
+            chosen.add(at)
+            at = sibling(by_id[at])
+    return [r for r in rows if r['id'] in chosen]
 
 
 def run_key(scenario, sets):
