@@ -122,6 +122,23 @@ rows:
     zero flaps); the thesis''s linearisation drops products and resolves with small angles,
     the plant keeps them: 2 %; the listing has no term that gives C7 (numerically g), so this
     row is expected to fail: docs/hydrofoil.md#known-limits'
+- id: hydrofoil.linear.C7_listing
+  statement: 'The listing''s heave equation, linearised about its trim, has no term in
+    the pitch angle: C7 = 0 ft/s^2/rad (the gravity component along the body z axis changes
+    as cos theta, the foils'' angle of attack with w, not theta)'
+  source:
+    docs: docs/hydrofoil.md#known-limits
+    section: Nagara 1974 thesis listing (DSL), eqs. 3-9, 3-10
+  measure:
+    extractor: hydrofoil_linear_coefficient
+    args:
+      name: C7
+    unit: ft/s^2/rad
+  expected: 0 ft/s^2/rad
+  tolerance:
+    abs: 0.644 ft/s^2/rad
+  reason: finite differences of the nonlinear model about the listing's trim, as the other
+    coefficients; 2 % of the thesis's 32.2
 - id: hydrofoil.linear.C8
   statement: Linear pitch-heave coefficient C8 (heave acceleration per forward flap degree
     (minus)) = 1.04 ft/s^2/deg
@@ -173,6 +190,22 @@ rows:
   reason: 'eigenvalue of the linearised model (states Z = integral of w, w, theta, q as the
     thesis) nearest the thesis''s pole; 0.005 /s: the unstable pole comes from the C7 term
     the listing lacks, so this row is expected to fail'
+- id: hydrofoil.open_loop.pole_0_listing
+  statement: 'The listing''s linearisation (C7 = 0): open-loop poles 0, 0, -6.50, -11.97,
+    no right-half-plane pole'
+  source:
+    docs: docs/hydrofoil.md#known-limits
+    section: Nagara 1974 thesis listing (DSL), linearised as eqs. 3-9 to 3-24
+  measure:
+    extractor: hydrofoil_open_loop_pole
+    args:
+      near: 0.0
+    unit: 1/s
+  expected: 0 1/s
+  tolerance:
+    abs: 0.005
+  reason: eigenvalue of the linearised model (states Z, w, theta, q as the thesis) nearest
+    0; 0.005 /s as the thesis's pole row
 - id: hydrofoil.open_loop.pole_m6p55
   statement: 'Open-loop pitch-heave characteristic equation s(s - 0.0261)(s + 6.55)(s + 11.876):
     the pole at -6.55'
@@ -313,6 +346,25 @@ rows:
   reason: closed loop of the linearised plant with the thesis's gains; the thesis read its
     roots off hand-drawn loci (several do not follow from its own transfer functions), so
     15 %
+- id: hydrofoil.design.mimo.natural_frequency_tf
+  statement: 'Multivariable design K1 = 5 deg/ft, K2 = -98 deg/rad, by the thesis''s own
+    transfer-function matrix: roots -1.97, -2.31, -6.54, -7.58, the dominant pair''s natural
+    frequency 2.14 rad/s'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis L1157-1244, L1632-1644; computed by vessel_sim/validation/sources.py
+  measure:
+    extractor: hydrofoil_design_roots
+    args:
+      loop: mimo
+      quantity: natural_frequency
+    unit: rad/s
+  expected: 2.14 rad/s
+  tolerance:
+    rel: 0.05
+  reason: 'closed loop of the linearised plant with the thesis''s gains against that of
+    the thesis''s own equations; they differ by the -32.2 theta term and the coefficients
+    (within 2 %): 5 %'
 - id: hydrofoil.design.roll.natural_frequency
   statement: 'Roll loop, lead network (zero -1.5, pole -15), K3 = -82 deg/rad: roots at -3.5
     +- j0.75 (zeta 0.96, wn 3.6) (natural frequency)'
@@ -349,6 +401,33 @@ rows:
   reason: closed loop of the linearised plant with the thesis's gains; the thesis read its
     roots off hand-drawn loci (several do not follow from its own transfer functions), so
     15 %
+- id: hydrofoil.design.roll.slowest_root_tf
+  statement: 'Roll loop by the thesis''s own roll equation phi/dS = -0.1/s^2, the listing''s
+    lead network (1 + 0.667 s)/(1 + 0.0667 s) and K3 = -82 deg/rad: roots -2.35, -6.32
+    +- j3.51, the slowest at -2.35 1/s'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eq. 4-20, the listing's lead network and gain (L1748-1784,
+      L2071, L2127); computed by vessel_sim/validation/sources.py
+  measure:
+    extractor: hydrofoil_design_slowest_root
+    args:
+      loop: roll
+    unit: 1/s
+  expected: -2.35 1/s
+  tolerance:
+    rel: 0.15
+  reason: the slowest root of the linearised plant's roll loop with the thesis's gain,
+    against that of the thesis's own roll equation; 15 % as the design rows
+  cause:
+    kind: model-departure
+    docs: docs/hydrofoil.md#known-limits
+    evidence: 'the plant is the listing: each panel''s angle of attack carries the roll
+      rate (p y_i) and so does each strut''s sideslip, a roll damping dp''/dp = -8.1 1/s
+      about the trim that the thesis''s roll equation phi/dS = -0.1/s^2 leaves out; with
+      that damping alone its own loop takes 3.18 s to recover (python -m vessel_sim.validation.sources),
+      and the plant''s roll loop has its slowest root at -0.65 1/s; the strut side force
+      also couples roll to sideslip and yaw'
 - id: hydrofoil.s1.rise_time
   statement: 'height step 9.5 to 11.5 ft (sensor height): follows the best second-order approximation,
     poles -1.25, -2.2 (wn 1.658, zeta 1.04): 10-90 % rise time 2.146 s'
@@ -379,6 +458,43 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+- id: hydrofoil.s1.rise_time_tf
+  statement: 'height step 9.5 to 11.5 ft (sensor height), by the thesis''s own equations
+    (its pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
+    and -98 deg/rad, flaps limited to +-5 deg): 10-90 % rise time 0.557 s'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eqs. 3-9 to 3-24 with its coefficients (L1150-1169), the
+      sensor height (L1193-1221), the listing's gains and flap limit (L2071, L2127); computed
+      by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s1_height_step_up
+  measure:
+    key: sensor_height_rise_time
+    unit: s
+  expected: 0.557 s
+  tolerance:
+    rel: 0.1
+  reason: 'the figure of the thesis''s own equations, not of a plot; they differ from
+    the plant by the -32.2 theta term its listing lacks, the linearisation (the coefficients
+    within 2 %) and the listing''s discrete controller at 40 Hz: 10 %'
+- id: hydrofoil.s1.overshoot_tf
+  statement: 'height step 9.5 to 11.5 ft (sensor height), by the thesis''s own equations
+    (its pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
+    and -98 deg/rad, flaps limited to +-5 deg): overshoot 10.6 %'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eqs. 3-9 to 3-24 with its coefficients (L1150-1169), the
+      sensor height (L1193-1221), the listing's gains and flap limit (L2071, L2127); computed
+      by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s1_height_step_up
+  measure:
+    key: sensor_height_overshoot_pct
+    unit: '%'
+  expected: 10.6 %
+  tolerance:
+    abs: 5 %
+  reason: the figure of the thesis's own equations; 5 percentage points, as the statement's
+    own rows
 - id: hydrofoil.s2.rise_time
   statement: 'height step 11.5 to 9.5 ft (sensor height): follows the best second-order approximation,
     poles -1.25, -2.2 (wn 1.658, zeta 1.04): 10-90 % rise time 2.146 s'
@@ -409,6 +525,43 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+- id: hydrofoil.s2.rise_time_tf
+  statement: 'height step 11.5 to 9.5 ft (sensor height), by the thesis''s own equations
+    (its pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
+    and -98 deg/rad, flaps limited to +-5 deg): 10-90 % rise time 0.557 s'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eqs. 3-9 to 3-24 with its coefficients (L1150-1169), the
+      sensor height (L1193-1221), the listing's gains and flap limit (L2071, L2127); computed
+      by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s2_height_step_down
+  measure:
+    key: sensor_height_rise_time
+    unit: s
+  expected: 0.557 s
+  tolerance:
+    rel: 0.1
+  reason: 'the figure of the thesis''s own equations, not of a plot; they differ from
+    the plant by the -32.2 theta term its listing lacks, the linearisation (the coefficients
+    within 2 %) and the listing''s discrete controller at 40 Hz: 10 %'
+- id: hydrofoil.s2.overshoot_tf
+  statement: 'height step 11.5 to 9.5 ft (sensor height), by the thesis''s own equations
+    (its pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
+    and -98 deg/rad, flaps limited to +-5 deg): overshoot 10.6 %'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eqs. 3-9 to 3-24 with its coefficients (L1150-1169), the
+      sensor height (L1193-1221), the listing's gains and flap limit (L2071, L2127); computed
+      by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s2_height_step_down
+  measure:
+    key: sensor_height_overshoot_pct
+    unit: '%'
+  expected: 10.6 %
+  tolerance:
+    abs: 5 %
+  reason: the figure of the thesis's own equations; 5 percentage points, as the statement's
+    own rows
 - id: hydrofoil.s3.rise_time
   statement: 'recovery from 2 deg bow up: follows the best second-order approximation, 3.99/(s^2
     + 4 s + 3.99) of the listing: 10-90 % rise time 1.684 s'
@@ -439,6 +592,43 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+- id: hydrofoil.s3.rise_time_tf
+  statement: 'recovery from 2 deg bow up (pitch), by the thesis''s own equations (its
+    pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
+    and -98 deg/rad, flaps limited to +-5 deg): 10-90 % rise time 0.629 s'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eqs. 3-9 to 3-24 with its coefficients (L1150-1169), the
+      sensor height (L1193-1221), the listing's gains and flap limit (L2071, L2127); computed
+      by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s3_pitch_bow_up
+  measure:
+    key: pitch_rise_time
+    unit: s
+  expected: 0.629 s
+  tolerance:
+    rel: 0.1
+  reason: 'the figure of the thesis''s own equations, not of a plot; they differ from
+    the plant by the -32.2 theta term its listing lacks, the linearisation (the coefficients
+    within 2 %) and the listing''s discrete controller at 40 Hz: 10 %'
+- id: hydrofoil.s3.overshoot_tf
+  statement: 'recovery from 2 deg bow up (pitch), by the thesis''s own equations (its
+    pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
+    and -98 deg/rad, flaps limited to +-5 deg): overshoot 26.2 %'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eqs. 3-9 to 3-24 with its coefficients (L1150-1169), the
+      sensor height (L1193-1221), the listing's gains and flap limit (L2071, L2127); computed
+      by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s3_pitch_bow_up
+  measure:
+    key: pitch_overshoot_pct
+    unit: '%'
+  expected: 26.2 %
+  tolerance:
+    abs: 5 %
+  reason: the figure of the thesis's own equations; 5 percentage points, as the statement's
+    own rows
 - id: hydrofoil.s4.rise_time
   statement: 'recovery from 2 deg stern up: follows the best second-order approximation, 3.99/(s^2
     + 4 s + 3.99) of the listing: 10-90 % rise time 1.684 s'
@@ -469,6 +659,43 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+- id: hydrofoil.s4.rise_time_tf
+  statement: 'recovery from 2 deg stern up (pitch), by the thesis''s own equations (its
+    pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
+    and -98 deg/rad, flaps limited to +-5 deg): 10-90 % rise time 0.629 s'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eqs. 3-9 to 3-24 with its coefficients (L1150-1169), the
+      sensor height (L1193-1221), the listing's gains and flap limit (L2071, L2127); computed
+      by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s4_pitch_stern_up
+  measure:
+    key: pitch_rise_time
+    unit: s
+  expected: 0.629 s
+  tolerance:
+    rel: 0.1
+  reason: 'the figure of the thesis''s own equations, not of a plot; they differ from
+    the plant by the -32.2 theta term its listing lacks, the linearisation (the coefficients
+    within 2 %) and the listing''s discrete controller at 40 Hz: 10 %'
+- id: hydrofoil.s4.overshoot_tf
+  statement: 'recovery from 2 deg stern up (pitch), by the thesis''s own equations (its
+    pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
+    and -98 deg/rad, flaps limited to +-5 deg): overshoot 26.2 %'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eqs. 3-9 to 3-24 with its coefficients (L1150-1169), the
+      sensor height (L1193-1221), the listing's gains and flap limit (L2071, L2127); computed
+      by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s4_pitch_stern_up
+  measure:
+    key: pitch_overshoot_pct
+    unit: '%'
+  expected: 26.2 %
+  tolerance:
+    abs: 5 %
+  reason: the figure of the thesis's own equations; 5 percentage points, as the statement's
+    own rows
 - id: hydrofoil.s5.rise_time
   statement: 'roll recovery from 2 deg: follows the best second-order approximation, roots
     -3.5 +- j0.75: 10-90 % rise time 0.908 s'
@@ -499,6 +726,33 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+- id: hydrofoil.s5.rise_time_tf
+  statement: 'roll recovery from 2 deg, by the thesis''s own equations (its roll equation
+    phi/dS = -0.1/s^2 closed with K3 = -82 deg/rad through the listing''s lead network,
+    flaps limited to +-5 deg): 10-90 % rise time 0.59 s'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eq. 4-20, the listing's lead network and gain (L1748-1784,
+      L2071, L2127); computed by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s5_roll_port_up
+  measure:
+    key: roll_rise_time
+    unit: s
+  expected: 0.59 s
+  tolerance:
+    rel: 0.1
+  reason: 'the figure of the thesis''s own equations, not of a plot; they differ from
+    the plant by the -32.2 theta term its listing lacks, the linearisation (the coefficients
+    within 2 %) and the listing''s discrete controller at 40 Hz: 10 %'
+  cause:
+    kind: model-departure
+    docs: docs/hydrofoil.md#known-limits
+    evidence: 'the plant is the listing: each panel''s angle of attack carries the roll
+      rate (p y_i) and so does each strut''s sideslip, a roll damping dp''/dp = -8.1 1/s
+      about the trim that the thesis''s roll equation phi/dS = -0.1/s^2 leaves out; with
+      that damping alone its own loop takes 3.18 s to recover (python -m vessel_sim.validation.sources),
+      and the plant''s roll loop has its slowest root at -0.65 1/s; the strut side force
+      also couples roll to sideslip and yaw'
 - id: hydrofoil.s6.rise_time
   statement: 'roll recovery from -2 deg: follows the best second-order approximation, roots
     -3.5 +- j0.75: 10-90 % rise time 0.908 s'
@@ -529,6 +783,33 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+- id: hydrofoil.s6.rise_time_tf
+  statement: 'roll recovery from -2 deg, by the thesis''s own equations (its roll equation
+    phi/dS = -0.1/s^2 closed with K3 = -82 deg/rad through the listing''s lead network,
+    flaps limited to +-5 deg): 10-90 % rise time 0.59 s'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eq. 4-20, the listing's lead network and gain (L1748-1784,
+      L2071, L2127); computed by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s6_roll_starboard_up
+  measure:
+    key: roll_rise_time
+    unit: s
+  expected: 0.59 s
+  tolerance:
+    rel: 0.1
+  reason: 'the figure of the thesis''s own equations, not of a plot; they differ from
+    the plant by the -32.2 theta term its listing lacks, the linearisation (the coefficients
+    within 2 %) and the listing''s discrete controller at 40 Hz: 10 %'
+  cause:
+    kind: model-departure
+    docs: docs/hydrofoil.md#known-limits
+    evidence: 'the plant is the listing: each panel''s angle of attack carries the roll
+      rate (p y_i) and so does each strut''s sideslip, a roll damping dp''/dp = -8.1 1/s
+      about the trim that the thesis''s roll equation phi/dS = -0.1/s^2 leaves out; with
+      that damping alone its own loop takes 3.18 s to recover (python -m vessel_sim.validation.sources),
+      and the plant''s roll loop has its slowest root at -0.65 1/s; the strut side force
+      also couples roll to sideslip and yaw'
 - id: hydrofoil.s7.rise_time
   statement: 'forward foil only, +2 ft: follows the best second-order approximation, repeated
     roots at -1.6: 10-90 % rise time 2.099 s'
@@ -559,6 +840,44 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+- id: hydrofoil.s7.rise_time_tf
+  statement: 'forward foil only, +2 ft (sensor height), by the thesis''s own equations
+    (its pitch-heave equations and sensor height closed with the listing''s forward loop
+    alone, 5 deg/ft, the aft flap fixed, flaps limited to +-5 deg): 10-90 % rise time
+    0.53 s'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eqs. 3-9 to 3-24 with its coefficients (L1150-1169), the
+      sensor height (L1193-1221), the listing's gains and flap limit (L2071, L2127); computed
+      by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s7_forward_only_2ft
+  measure:
+    key: sensor_height_rise_time
+    unit: s
+  expected: 0.53 s
+  tolerance:
+    rel: 0.1
+  reason: 'the figure of the thesis''s own equations, not of a plot; they differ from
+    the plant by the -32.2 theta term its listing lacks, the linearisation (the coefficients
+    within 2 %) and the listing''s discrete controller at 40 Hz: 10 %'
+- id: hydrofoil.s7.overshoot_tf
+  statement: 'forward foil only, +2 ft (sensor height), by the thesis''s own equations
+    (its pitch-heave equations and sensor height closed with the listing''s forward loop
+    alone, 5 deg/ft, the aft flap fixed, flaps limited to +-5 deg): overshoot 17.5 %'
+  source:
+    docs: docs/hydrofoil.md#the-thesiss-figures-against-its-own-transfer-functions
+    section: Nagara 1974 thesis eqs. 3-9 to 3-24 with its coefficients (L1150-1169), the
+      sensor height (L1193-1221), the listing's gains and flap limit (L2071, L2127); computed
+      by vessel_sim/validation/sources.py
+  scenario: hydrofoil_s7_forward_only_2ft
+  measure:
+    key: sensor_height_overshoot_pct
+    unit: '%'
+  expected: 17.5 %
+  tolerance:
+    abs: 5 %
+  reason: the figure of the thesis's own equations; 5 percentage points, as the statement's
+    own rows
 - id: hydrofoil.s8.flap_limited
   statement: 'Aft foil only, K = -47 deg/ft, +2 ft: the flap angle is limited at +-5 deg'
   source:

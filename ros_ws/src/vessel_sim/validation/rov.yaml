@@ -748,6 +748,102 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+- id: rov.thrust_table.surge.motor_equation
+  statement: 'The slides'' motor equation dOmega/dt = k_v V - k_q Omega|Omega| at steady
+    state, with the thrust ~ Omega|Omega|: the surge force proportional to the voltage,
+    T ~ V^1'
+  source:
+    docs: docs/rov.md#shaft-dynamics-and-speed-loop
+    section: 'report slides: motor model'
+  measure:
+    extractor: rov_thrust_exponent
+    args:
+      axis: surge
+      voltages:
+      - 0.7
+      - 0.8
+      - 0.9
+      - 1.0
+      - 1.5
+      - 3.0
+    unit: '1'
+  expected: 1 1
+  tolerance:
+    abs: 0.02
+  reason: 'n of the model''s steady bollard force ~ V^n (least squares on the logarithms)
+    over the table''s six voltages; the equation''s steady state gives exactly 1: 0.02'
+- id: rov.thrust_table.sway.motor_equation
+  statement: 'The slides'' motor equation dOmega/dt = k_v V - k_q Omega|Omega| at steady
+    state, with the thrust ~ Omega|Omega|: the sway force proportional to the voltage,
+    T ~ V^1'
+  source:
+    docs: docs/rov.md#shaft-dynamics-and-speed-loop
+    section: 'report slides: motor model'
+  measure:
+    extractor: rov_thrust_exponent
+    args:
+      axis: sway
+      voltages:
+      - 0.7
+      - 0.8
+      - 0.9
+      - 1.0
+      - 1.5
+      - 3.0
+    unit: '1'
+  expected: 1 1
+  tolerance:
+    abs: 0.02
+  reason: 'n of the model''s steady bollard force ~ V^n (least squares on the logarithms)
+    over the table''s six voltages; the equation''s steady state gives exactly 1: 0.02'
+- id: rov.thrust_table.heave.motor_equation
+  statement: 'The slides'' motor equation dOmega/dt = k_v V - k_q Omega|Omega| at steady
+    state, with the thrust ~ Omega|Omega|: the heave force proportional to the voltage,
+    T ~ V^1'
+  source:
+    docs: docs/rov.md#shaft-dynamics-and-speed-loop
+    section: 'report slides: motor model'
+  measure:
+    extractor: rov_thrust_exponent
+    args:
+      axis: heave
+      voltages:
+      - 0.7
+      - 0.8
+      - 0.9
+      - 1.0
+      - 1.5
+      - 3.0
+    unit: '1'
+  expected: 1 1
+  tolerance:
+    abs: 0.02
+  reason: 'n of the model''s steady bollard force ~ V^n (least squares on the logarithms)
+    over the table''s six voltages; the equation''s steady state gives exactly 1: 0.02'
+- id: rov.thrust_table.yaw.motor_equation
+  statement: 'The slides'' motor equation dOmega/dt = k_v V - k_q Omega|Omega| at steady
+    state, with the thrust ~ Omega|Omega|: the yaw moment proportional to the voltage,
+    T ~ V^1'
+  source:
+    docs: docs/rov.md#shaft-dynamics-and-speed-loop
+    section: 'report slides: motor model'
+  measure:
+    extractor: rov_thrust_exponent
+    args:
+      axis: yaw
+      voltages:
+      - 0.7
+      - 0.8
+      - 0.9
+      - 1.0
+      - 1.5
+      - 3.0
+    unit: '1'
+  expected: 1 1
+  tolerance:
+    abs: 0.02
+  reason: 'n of the model''s steady bollard moment ~ V^n (least squares on the logarithms)
+    over the table''s six voltages; the equation''s steady state gives exactly 1: 0.02'
 - id: rov.speed.max_ahead
   statement: Maximum speed 0.8 m/s
   source:

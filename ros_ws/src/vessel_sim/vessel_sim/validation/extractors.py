@@ -15,6 +15,7 @@ from ..config import load_vessel_config
 from ..environment.world import Environment
 from ..models import model_class
 from ..units import to_si
+from .sources import natural_frequency, slowest_root, thrust_exponent
 
 FT = 0.3048
 DEG = math.pi / 180.0
@@ -158,6 +159,11 @@ def rov_thrust_at_voltage(axis, voltage):
     omega = np.sign(volts) * np.sqrt(model.motor_kv * np.abs(volts) / model.motor_kq)
     produced = thrusts(model.kernel_params, omega, 0.0, 0.0, 0.0, 0.0, 1025.0)
     return float(abs((model.configuration @ np.asarray(produced))[AXES[axis]]))
+
+
+def rov_thrust_exponent(axis, voltages):
+    """n of the model's bollard force ~ V^n over the voltages (rov_thrust_at_voltage)."""
+    return thrust_exponent({v: rov_thrust_at_voltage(axis, v) for v in voltages})
 
 
 # ---- ship: design point and engine -----------------------------------------------------------
@@ -309,5 +315,11 @@ def hydrofoil_design_roots(loop, quantity):
     K2 = -98 deg/rad) or 'roll' (K3 = -82 deg/rad through the lead network)."""
     eig = np.linalg.eigvals(_closed_loop(loop))
     pair = eig[np.argsort(np.abs(eig))[:2]]
-    wn = math.sqrt(abs(np.real(pair[0] * pair[1])))
+    wn = natural_frequency(eig)
     return float(wn if quantity == 'natural_frequency' else -np.real(pair.sum()) / (2.0 * wn))
+
+
+def hydrofoil_design_slowest_root(loop):
+    """Real part [1/s] of the slowest root of a closed loop of the linearised plant with the
+    thesis's gains (loops as hydrofoil_design_roots)."""
+    return slowest_root(np.linalg.eigvals(_closed_loop(loop)))
