@@ -1,7 +1,8 @@
 """The causes of the validation's fail and lost rows, without runs: a cause's keys are checked
 with a one-line error, siblings exist and end, `--only` brings them along, a fail row without a
 cause is open, a source-inconsistent row stands on its sibling, the counts by verdict and cause
-and the exit code."""
+and the exit code. Plus the statement files themselves: no open cause, and every lost row names
+its substitute."""
 import pytest
 
 from vessel_sim.models.base import ParameterError
@@ -9,7 +10,7 @@ from vessel_sim.validation import extractors
 from vessel_sim.validation.cli import exit_code
 from vessel_sim.validation.judge import evaluate, settle
 from vessel_sim.validation.report import count_cells, count_columns, counts
-from vessel_sim.validation.statements import check_row, check_siblings, selected
+from vessel_sim.validation.statements import check_row, check_siblings, load_rows, selected
 
 
 def row(rid, expected='1 m', cause=None, **more):
@@ -114,3 +115,11 @@ def test_exit_code_is_1_on_an_open_row_a_crash_or_strict_failures():
     assert exit_code(clean, False, True) == 1
     assert exit_code(dict(clean, fail=0), False, True) == 0
 
+
+
+def test_the_statement_files_name_no_open_cause_and_every_lost_row_its_substitute():
+    for r in load_rows():                   # (load_rows checks the siblings)
+        cause = r.get('cause') or {}
+        assert cause.get('kind') != 'open', f"{r['id']}: an open cause in the files"
+        if r.get('lost'):
+            assert cause.get('kind') == 'substitute', f"{r['id']}: a lost row names no cause"

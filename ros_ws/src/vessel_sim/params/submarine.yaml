@@ -42,8 +42,8 @@ model:
   # Propulsion (docs/submarine.md#propulsion): the four (a, b, c, d) sets and k1..k3 are lost.
   # The NPS set's propulsion is X = h l^2 u^2 Cd0 (eta|eta| - 1) with Cd0 = 0.00385 [HL93], i.e.
   # X'uu = -Cd0 and a thrust h l^2 Cd0 u_c^2 in every regime (a1 = a2 = 0, a3 = Cd0); equal sets
-  # make the breakpoints immaterial. Plane drag and the w, q terms then leave u slightly below
-  # u_c, as the thesis says.
+  # make the breakpoints immaterial. The other X terms then set u slightly off u_c: above it in
+  # S4 (X'ww > 0), where the thesis says "slightly lower".
   propulsion:
     breakpoints: [0.5, 1.0, 2.0]
     sets: [[0.0, 0.0, 0.00385], [0.0, 0.0, 0.00385], [0.0, 0.0, 0.00385], [0.0, 0.0, 0.00385]]

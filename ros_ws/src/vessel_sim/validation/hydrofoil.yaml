@@ -122,6 +122,12 @@ rows:
     zero flaps); the thesis''s linearisation drops products and resolves with small angles,
     the plant keeps them: 2 %; the listing has no term that gives C7 (numerically g), so this
     row is expected to fail: docs/hydrofoil.md#known-limits'
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.linear.C7_listing
+    evidence: 'the thesis''s linear heave equation carries -32.2 theta (numerically g),
+      which its own listing does not have: neither the closed forms of its coefficients
+      (L1115-1147) nor the listing''s equations give a pitch-angle term'
 - id: hydrofoil.linear.C7_listing
   statement: 'The listing''s heave equation, linearised about its trim, has no term in
     the pitch angle: C7 = 0 ft/s^2/rad (the gravity component along the body z axis changes
@@ -190,6 +196,12 @@ rows:
   reason: 'eigenvalue of the linearised model (states Z = integral of w, w, theta, q as the
     thesis) nearest the thesis''s pole; 0.005 /s: the unstable pole comes from the C7 term
     the listing lacks, so this row is expected to fail'
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.open_loop.pole_0_listing
+    evidence: 'the pole comes from the C7 = 32.2 term: the thesis''s characteristic equation
+      is s (s^3 + 18.4 s^2 + 77.31 s - 2.03) with it, its listing''s linearisation s^2
+      (s + 6.50)(s + 11.97) without it'
 - id: hydrofoil.open_loop.pole_0_listing
   statement: 'The listing''s linearisation (C7 = 0): open-loop poles 0, 0, -6.50, -11.97,
     no right-half-plane pole'
@@ -328,6 +340,13 @@ rows:
   reason: closed loop of the linearised plant with the thesis's gains; the thesis read its
     roots off hand-drawn loci (several do not follow from its own transfer functions), so
     15 %
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.design.mimo.natural_frequency_tf
+    evidence: 'the thesis''s own transfer-function matrix closed with K1 = 5 deg/ft and
+      K2 = -98 deg/rad has the roots -1.97, -2.31, -6.54, -7.58 (python -m vessel_sim.validation.sources):
+      a dominant pair of 2.14 rad/s, not -0.7 +- j0.2, which the thesis read off a hand-drawn
+      locus'
 - id: hydrofoil.design.mimo.damping
   statement: 'Multivariable design K1 = 5 deg/ft, K2 = -98 deg/rad: dominant roots at -0.7
     +- j0.2 (damping)'
@@ -383,6 +402,13 @@ rows:
   reason: closed loop of the linearised plant with the thesis's gains; the thesis read its
     roots off hand-drawn loci (several do not follow from its own transfer functions), so
     15 %
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.design.roll.slowest_root_tf
+    evidence: the thesis's own roll equation phi/dS = -0.1/s^2 with the listing's lead
+      network and K3 = -82 deg/rad has the roots -2.35, -6.32 +- j3.51 (s^3 + 15.0 s^2
+      + 82.0 s + 122.9; python -m vessel_sim.validation.sources), not -3.5 +- j0.75, which
+      the thesis read off a hand-drawn locus (a gain of about 69 would give them)
 - id: hydrofoil.design.roll.damping
   statement: 'Roll loop, lead network (zero -1.5, pole -15), K3 = -82 deg/rad: roots at -3.5
     +- j0.75 (zeta 0.96, wn 3.6) (damping)'
@@ -401,6 +427,13 @@ rows:
   reason: closed loop of the linearised plant with the thesis's gains; the thesis read its
     roots off hand-drawn loci (several do not follow from its own transfer functions), so
     15 %
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.design.roll.slowest_root_tf
+    evidence: the thesis's own roll equation phi/dS = -0.1/s^2 with the listing's lead
+      network and K3 = -82 deg/rad has the roots -2.35, -6.32 +- j3.51 (s^3 + 15.0 s^2
+      + 82.0 s + 122.9; python -m vessel_sim.validation.sources), not -3.5 +- j0.75, which
+      the thesis read off a hand-drawn locus (a gain of about 69 would give them)
 - id: hydrofoil.design.roll.slowest_root_tf
   statement: 'Roll loop by the thesis''s own roll equation phi/dS = -0.1/s^2, the listing''s
     lead network (1 + 0.667 s)/(1 + 0.0667 s) and K3 = -82 deg/rad: roots -2.35, -6.32
@@ -444,6 +477,13 @@ rows:
   reason: 'the responses "followed closely the response of the best second order approximation";
     no figures survive, and the thesis''s design roots are readings off hand plots: 25 % on
     the rise time'
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s1.rise_time_tf
+    evidence: the thesis's own equations, closed as its listing closes them with the +-5
+      deg flap limit, give 0.557 s and 10.6 % overshoot (0.45 s and 11 % without the flap
+      limit) (python -m vessel_sim.validation.sources), not the second-order approximation's
+      2.15 s without overshoot
 - id: hydrofoil.s1.overshoot
   statement: 'height step 9.5 to 11.5 ft (sensor height): follows the best second-order approximation,
     poles -1.25, -2.2 (wn 1.658, zeta 1.04): no overshoot'
@@ -458,6 +498,13 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s1.overshoot_tf
+    evidence: the thesis's own equations, closed as its listing closes them with the +-5
+      deg flap limit, give 0.557 s and 10.6 % overshoot (0.45 s and 11 % without the flap
+      limit) (python -m vessel_sim.validation.sources), not the second-order approximation's
+      2.15 s without overshoot
 - id: hydrofoil.s1.rise_time_tf
   statement: 'height step 9.5 to 11.5 ft (sensor height), by the thesis''s own equations
     (its pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
@@ -511,6 +558,13 @@ rows:
   reason: 'the responses "followed closely the response of the best second order approximation";
     no figures survive, and the thesis''s design roots are readings off hand plots: 25 % on
     the rise time'
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s2.rise_time_tf
+    evidence: the thesis's own equations, closed as its listing closes them with the +-5
+      deg flap limit, give 0.557 s and 10.6 % overshoot (0.45 s and 11 % without the flap
+      limit) (python -m vessel_sim.validation.sources), not the second-order approximation's
+      2.15 s without overshoot
 - id: hydrofoil.s2.overshoot
   statement: 'height step 11.5 to 9.5 ft (sensor height): follows the best second-order approximation,
     poles -1.25, -2.2 (wn 1.658, zeta 1.04): no overshoot'
@@ -525,6 +579,13 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s2.overshoot_tf
+    evidence: the thesis's own equations, closed as its listing closes them with the +-5
+      deg flap limit, give 0.557 s and 10.6 % overshoot (0.45 s and 11 % without the flap
+      limit) (python -m vessel_sim.validation.sources), not the second-order approximation's
+      2.15 s without overshoot
 - id: hydrofoil.s2.rise_time_tf
   statement: 'height step 11.5 to 9.5 ft (sensor height), by the thesis''s own equations
     (its pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
@@ -578,6 +639,12 @@ rows:
   reason: 'the responses "followed closely the response of the best second order approximation";
     no figures survive, and the thesis''s design roots are readings off hand plots: 25 % on
     the rise time'
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s3.rise_time_tf
+    evidence: the thesis's own equations, closed as its listing closes them with the +-5
+      deg flap limit, give 0.629 s and 26.2 % overshoot (python -m vessel_sim.validation.sources),
+      not 3.99/(s^2 + 4 s + 3.99)'s 1.68 s without overshoot
 - id: hydrofoil.s3.overshoot
   statement: 'recovery from 2 deg bow up: follows the best second-order approximation, 3.99/(s^2
     + 4 s + 3.99) of the listing: no overshoot'
@@ -592,6 +659,12 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s3.overshoot_tf
+    evidence: the thesis's own equations, closed as its listing closes them with the +-5
+      deg flap limit, give 0.629 s and 26.2 % overshoot (python -m vessel_sim.validation.sources),
+      not 3.99/(s^2 + 4 s + 3.99)'s 1.68 s without overshoot
 - id: hydrofoil.s3.rise_time_tf
   statement: 'recovery from 2 deg bow up (pitch), by the thesis''s own equations (its
     pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
@@ -645,6 +718,12 @@ rows:
   reason: 'the responses "followed closely the response of the best second order approximation";
     no figures survive, and the thesis''s design roots are readings off hand plots: 25 % on
     the rise time'
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s4.rise_time_tf
+    evidence: the thesis's own equations, closed as its listing closes them with the +-5
+      deg flap limit, give 0.629 s and 26.2 % overshoot (python -m vessel_sim.validation.sources),
+      not 3.99/(s^2 + 4 s + 3.99)'s 1.68 s without overshoot
 - id: hydrofoil.s4.overshoot
   statement: 'recovery from 2 deg stern up: follows the best second-order approximation, 3.99/(s^2
     + 4 s + 3.99) of the listing: no overshoot'
@@ -659,6 +738,12 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s4.overshoot_tf
+    evidence: the thesis's own equations, closed as its listing closes them with the +-5
+      deg flap limit, give 0.629 s and 26.2 % overshoot (python -m vessel_sim.validation.sources),
+      not 3.99/(s^2 + 4 s + 3.99)'s 1.68 s without overshoot
 - id: hydrofoil.s4.rise_time_tf
   statement: 'recovery from 2 deg stern up (pitch), by the thesis''s own equations (its
     pitch-heave equations and sensor height closed with the listing''s gains, 5 deg/ft
@@ -712,6 +797,13 @@ rows:
   reason: 'the responses "followed closely the response of the best second order approximation";
     no figures survive, and the thesis''s design roots are readings off hand plots: 25 % on
     the rise time'
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s5.rise_time_tf
+    evidence: the thesis's own roll equation, closed as its listing closes it with the
+      +-5 deg flap limit, gives 0.59 s without overshoot (python -m vessel_sim.validation.sources),
+      not the 0.91 s of the roots -3.5 +- j0.75, which its own loop does not have (-2.35,
+      -6.32 +- j3.51)
 - id: hydrofoil.s5.overshoot
   statement: 'roll recovery from 2 deg: follows the best second-order approximation, roots
     -3.5 +- j0.75: no overshoot'
@@ -769,6 +861,13 @@ rows:
   reason: 'the responses "followed closely the response of the best second order approximation";
     no figures survive, and the thesis''s design roots are readings off hand plots: 25 % on
     the rise time'
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s6.rise_time_tf
+    evidence: the thesis's own roll equation, closed as its listing closes it with the
+      +-5 deg flap limit, gives 0.59 s without overshoot (python -m vessel_sim.validation.sources),
+      not the 0.91 s of the roots -3.5 +- j0.75, which its own loop does not have (-2.35,
+      -6.32 +- j3.51)
 - id: hydrofoil.s6.overshoot
   statement: 'roll recovery from -2 deg: follows the best second-order approximation, roots
     -3.5 +- j0.75: no overshoot'
@@ -826,6 +925,12 @@ rows:
   reason: 'the responses "followed closely the response of the best second order approximation";
     no figures survive, and the thesis''s design roots are readings off hand plots: 25 % on
     the rise time'
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s7.rise_time_tf
+    evidence: the thesis's own equations, closed as its listing closes them with the +-5
+      deg flap limit, give 0.530 s and 17.5 % overshoot (python -m vessel_sim.validation.sources),
+      not the repeated roots' 2.10 s without overshoot
 - id: hydrofoil.s7.overshoot
   statement: 'forward foil only, +2 ft: follows the best second-order approximation, repeated
     roots at -1.6: no overshoot'
@@ -840,6 +945,12 @@ rows:
   tolerance:
     abs: 5 %
   reason: overshoot of the second-order reference; 5 percentage points for "closely"
+  cause:
+    kind: source-inconsistent
+    sibling: hydrofoil.s7.overshoot_tf
+    evidence: the thesis's own equations, closed as its listing closes them with the +-5
+      deg flap limit, give 0.530 s and 17.5 % overshoot (python -m vessel_sim.validation.sources),
+      not the repeated roots' 2.10 s without overshoot
 - id: hydrofoil.s7.rise_time_tf
   statement: 'forward foil only, +2 ft (sensor height), by the thesis''s own equations
     (its pitch-heave equations and sensor height closed with the listing''s forward loop
@@ -905,6 +1016,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/hydrofoil.md#single-foil-modes
+    evidence: 'Nagara 1974 thesis Fig. 17 (curve lost): the aft-foil-only height response;
+      only its caption survives in the OCR'
 - id: hydrofoil.s9.flap_limited
   statement: 'Aft foil only, K = -47 deg/ft, +0.5 ft: the flap angle is limited at +-5 deg'
   source:
@@ -932,3 +1049,9 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/hydrofoil.md#single-foil-modes
+    evidence: 'Nagara 1974 thesis Fig. 18 (curve lost): the aft-foil-only height response;
+      only its caption survives in the OCR'

@@ -340,6 +340,12 @@ rows:
     rel: 0.05
   reason: the row gives 105 to three figures; 5 % covers an inertia fitted from a transient
     with the shaft lag in it
+  cause:
+    kind: model-departure
+    docs: docs/rov.md#known-limits
+    evidence: the model's sway inertia is 130 kg, a choice for the larger added mass broadside;
+      the surviving sway row's 105 kg is its surge inertia (docs/rov.md#choices-where-the-source-is-lost),
+      and the fit reads the model's sway transient back as 130 kg
 - id: rov.thrust_table.surge.0v7
   statement: 'Measured total surge force at 0.7 V: 1.56 N'
   source:
@@ -357,6 +363,14 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.surge.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the surge force proportional to the voltage: from the
+      table''s own 3.0 V row, 68.67 N x 0.7/3.0 = 16.02 N, against the table''s 1.56 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages)'
 - id: rov.thrust_table.surge.0v8
   statement: 'Measured total surge force at 0.8 V: 2.35 N'
   source:
@@ -374,6 +388,14 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.surge.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the surge force proportional to the voltage: from the
+      table''s own 3.0 V row, 68.67 N x 0.8/3.0 = 18.31 N, against the table''s 2.35 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages)'
 - id: rov.thrust_table.surge.0v9
   statement: 'Measured total surge force at 0.9 V: 3.13 N'
   source:
@@ -391,6 +413,14 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.surge.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the surge force proportional to the voltage: from the
+      table''s own 3.0 V row, 68.67 N x 0.9/3.0 = 20.60 N, against the table''s 3.13 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages)'
 - id: rov.thrust_table.surge.1v0
   statement: 'Measured total surge force at 1.0 V: 3.92 N'
   source:
@@ -408,6 +438,14 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.surge.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the surge force proportional to the voltage: from the
+      table''s own 3.0 V row, 68.67 N x 1/3.0 = 22.89 N, against the table''s 3.92 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages)'
 - id: rov.thrust_table.surge.1v5
   statement: 'Measured total surge force at 1.5 V: 9.81 N'
   source:
@@ -425,6 +463,14 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.surge.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the surge force proportional to the voltage: from the
+      table''s own 3.0 V row, 68.67 N x 1.5/3.0 = 34.34 N, against the table''s 9.81 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages)'
 - id: rov.thrust_table.surge.3v0
   statement: 'Measured total surge force at 3.0 V: 68.67 N'
   source:
@@ -459,6 +505,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.sway.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the sway force proportional to the voltage: from the
+      table''s own 3.0 V row, 17.16 N x 0.7/3.0 = 4.00 N, against the table''s 0.39 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.sway.3v0)'
 - id: rov.thrust_table.sway.0v8
   statement: 'Measured total sway force at 0.8 V: 0.58 N'
   source:
@@ -476,6 +531,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.sway.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the sway force proportional to the voltage: from the
+      table''s own 3.0 V row, 17.16 N x 0.8/3.0 = 4.58 N, against the table''s 0.58 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.sway.3v0)'
 - id: rov.thrust_table.sway.0v9
   statement: 'Measured total sway force at 0.9 V: 0.78 N'
   source:
@@ -493,6 +557,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.sway.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the sway force proportional to the voltage: from the
+      table''s own 3.0 V row, 17.16 N x 0.9/3.0 = 5.15 N, against the table''s 0.78 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.sway.3v0)'
 - id: rov.thrust_table.sway.1v0
   statement: 'Measured total sway force at 1.0 V: 0.98 N'
   source:
@@ -510,6 +583,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.sway.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the sway force proportional to the voltage: from the
+      table''s own 3.0 V row, 17.16 N x 1/3.0 = 5.72 N, against the table''s 0.98 N; the
+      table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources). The
+      model keeps the equation (its commands are thrusts, no user drives voltages); the
+      rest of its difference is the thruster geometry (rov.thrust_table.sway.3v0)'
 - id: rov.thrust_table.sway.1v5
   statement: 'Measured total sway force at 1.5 V: 2.45 N'
   source:
@@ -527,6 +609,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.sway.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the sway force proportional to the voltage: from the
+      table''s own 3.0 V row, 17.16 N x 1.5/3.0 = 8.58 N, against the table''s 2.45 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.sway.3v0)'
 - id: rov.thrust_table.sway.3v0
   statement: 'Measured total sway force at 3.0 V: 17.16 N'
   source:
@@ -544,6 +635,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: substitute
+    substitute: the thruster geometry e = 45 deg, L3 = L4 = 0.30 m and the astern thrust
+      at 0.7 of ahead (project choices)
+    docs: docs/rov.md#choices-where-the-source-is-lost
+    evidence: 'the slides give no thruster geometry and their table fixes none: its heave/surge
+      ratio at 3.0 V, 0.866, means e = 60 deg, and its sway/surge ratio, 0.25, then contradicts
+      cos 60 deg = 0.5; with the substitute geometry F3 and F4 push 34.4 N at 3.0 V, F3
+      astern at 0.7 of it, so (1 + 0.7) x 34.4 N x cos 45 deg = 41.4 N of sway'
 - id: rov.thrust_table.heave.0v7
   statement: 'Measured total heave force at 0.7 V: 1.35 N'
   source:
@@ -561,6 +661,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.heave.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the heave force proportional to the voltage: from the
+      table''s own 3.0 V row, 59.46 N x 0.7/3.0 = 13.87 N, against the table''s 1.35 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.heave.3v0)'
 - id: rov.thrust_table.heave.0v8
   statement: 'Measured total heave force at 0.8 V: 2.03 N'
   source:
@@ -578,6 +687,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.heave.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the heave force proportional to the voltage: from the
+      table''s own 3.0 V row, 59.46 N x 0.8/3.0 = 15.86 N, against the table''s 2.03 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.heave.3v0)'
 - id: rov.thrust_table.heave.0v9
   statement: 'Measured total heave force at 0.9 V: 2.71 N'
   source:
@@ -595,6 +713,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.heave.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the heave force proportional to the voltage: from the
+      table''s own 3.0 V row, 59.46 N x 0.9/3.0 = 17.84 N, against the table''s 2.71 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.heave.3v0)'
 - id: rov.thrust_table.heave.1v0
   statement: 'Measured total heave force at 1.0 V: 3.39 N'
   source:
@@ -612,6 +739,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.heave.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the heave force proportional to the voltage: from the
+      table''s own 3.0 V row, 59.46 N x 1/3.0 = 19.82 N, against the table''s 3.39 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.heave.3v0)'
 - id: rov.thrust_table.heave.1v5
   statement: 'Measured total heave force at 1.5 V: 8.49 N'
   source:
@@ -629,6 +765,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.heave.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the heave force proportional to the voltage: from the
+      table''s own 3.0 V row, 59.46 N x 1.5/3.0 = 29.73 N, against the table''s 8.49 N;
+      the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.heave.3v0)'
 - id: rov.thrust_table.heave.3v0
   statement: 'Measured total heave force at 3.0 V: 59.46 N'
   source:
@@ -646,6 +791,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: substitute
+    substitute: the thruster geometry e = 45 deg, L3 = L4 = 0.30 m and the astern thrust
+      at 0.7 of ahead (project choices)
+    docs: docs/rov.md#choices-where-the-source-is-lost
+    evidence: 'the slides give no thruster geometry and their table fixes none: its heave/surge
+      ratio at 3.0 V, 0.866, means e = 60 deg, and its sway/surge ratio, 0.25, then contradicts
+      cos 60 deg = 0.5; with the substitute geometry 2 x 34.4 N x sin 45 deg = 48.7 N
+      of heave at 3.0 V'
 - id: rov.thrust_table.yaw.0v7
   statement: 'Measured total yaw moment at 0.7 V: 0.29 N m'
   source:
@@ -663,6 +817,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.yaw.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the yaw moment proportional to the voltage: from the
+      table''s own 3.0 V row, 12.7 N m x 0.7/3.0 = 2.96 N m, against the table''s 0.29
+      N m; the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.yaw.3v0)'
 - id: rov.thrust_table.yaw.0v8
   statement: 'Measured total yaw moment at 0.8 V: 0.43 N m'
   source:
@@ -680,6 +843,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.yaw.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the yaw moment proportional to the voltage: from the
+      table''s own 3.0 V row, 12.7 N m x 0.8/3.0 = 3.39 N m, against the table''s 0.43
+      N m; the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.yaw.3v0)'
 - id: rov.thrust_table.yaw.0v9
   statement: 'Measured total yaw moment at 0.9 V: 0.58 N m'
   source:
@@ -697,6 +869,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.yaw.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the yaw moment proportional to the voltage: from the
+      table''s own 3.0 V row, 12.7 N m x 0.9/3.0 = 3.81 N m, against the table''s 0.58
+      N m; the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.yaw.3v0)'
 - id: rov.thrust_table.yaw.1v0
   statement: 'Measured total yaw moment at 1.0 V: 0.72 N m'
   source:
@@ -714,6 +895,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.yaw.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the yaw moment proportional to the voltage: from the
+      table''s own 3.0 V row, 12.7 N m x 1/3.0 = 4.23 N m, against the table''s 0.72 N
+      m; the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.yaw.3v0)'
 - id: rov.thrust_table.yaw.1v5
   statement: 'Measured total yaw moment at 1.5 V: 1.81 N m'
   source:
@@ -731,6 +921,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: source-inconsistent
+    sibling: rov.thrust_table.yaw.motor_equation
+    evidence: 'the slides'' motor equation at steady state (k_q Omega|Omega| = k_v V,
+      thrust ~ Omega|Omega|) makes the yaw moment proportional to the voltage: from the
+      table''s own 3.0 V row, 12.7 N m x 1.5/3.0 = 6.35 N m, against the table''s 1.81
+      N m; the table''s six rows rise like V^2.55 (python -m vessel_sim.validation.sources).
+      The model keeps the equation (its commands are thrusts, no user drives voltages);
+      the rest of its difference is the thruster geometry (rov.thrust_table.yaw.3v0)'
 - id: rov.thrust_table.yaw.3v0
   statement: 'Measured total yaw moment at 3.0 V: 12.7 N m'
   source:
@@ -748,6 +947,15 @@ rows:
   reason: 'steady bollard thrust of the thrusters of that axis held at the voltage (distribution
     table signs); 10 %: a bollard measurement of small thrusts on a test rig, printed to three
     figures'
+  cause:
+    kind: substitute
+    substitute: the thruster geometry e = 45 deg, L3 = L4 = 0.30 m and the astern thrust
+      at 0.7 of ahead (project choices)
+    docs: docs/rov.md#choices-where-the-source-is-lost
+    evidence: the slides give no lever arms; the table's yaw/surge ratio at 3.0 V (12.7
+      N m over 68.67 N, 0.185 m) would mean L3 + L4 = 0.37 m with equal thrust ahead and
+      astern; with the substitute L3 = L4 = 0.30 m and F2 astern at 0.7 of F1, (1 + 0.7)
+      x 34.4 N x 0.30 m = 17.6 N m at 3.0 V
 - id: rov.thrust_table.surge.motor_equation
   statement: 'The slides'' motor equation dOmega/dt = k_v V - k_q Omega|Omega| at steady
     state, with the thrust ~ Omega|Omega|: the surge force proportional to the voltage,

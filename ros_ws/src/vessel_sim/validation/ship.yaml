@@ -136,6 +136,13 @@ rows:
   stand_in: &id001
     statement: 'IMO MSC.137(76): advance at most 4.5 L'
     max: 4.5
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): advance at most 4.5 L, judged on its own'
+    docs: docs/ship.md#manoeuvres
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_8kn.transfer_L
   statement: Transfer at 90 deg, hard rudder (35 deg) turning circle at 8 kn
   source:
@@ -149,6 +156,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_8kn.tactical_diameter_L
   statement: Tactical diameter, hard rudder (35 deg) turning circle at 8 kn
   source:
@@ -165,6 +179,13 @@ rows:
   stand_in: &id002
     statement: 'IMO MSC.137(76): tactical diameter at most 5 L'
     max: 5.0
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): tactical diameter at most 5 L, judged on its own'
+    docs: docs/ship.md#manoeuvres
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_8kn.steady_diameter_L
   statement: Steady turning diameter, hard rudder (35 deg) turning circle at 8 kn
   source:
@@ -178,6 +199,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_8kn.speed_ratio
   statement: Steady speed in the turn over the approach speed, hard rudder (35 deg) turning
     circle at 8 kn
@@ -192,6 +220,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_8kn.drift_angle_deg
   statement: Drift angle in the steady turn, hard rudder (35 deg) turning circle at 8 kn
   source:
@@ -205,6 +240,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_12kn.advance_L
   statement: Advance at 90 deg, hard rudder (35 deg) turning circle at 12 kn
   source:
@@ -219,6 +261,13 @@ rows:
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
   stand_in: *id001
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): advance at most 4.5 L, judged on its own'
+    docs: docs/ship.md#manoeuvres
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_12kn.transfer_L
   statement: Transfer at 90 deg, hard rudder (35 deg) turning circle at 12 kn
   source:
@@ -232,6 +281,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_12kn.tactical_diameter_L
   statement: Tactical diameter, hard rudder (35 deg) turning circle at 12 kn
   source:
@@ -246,6 +302,13 @@ rows:
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
   stand_in: *id002
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): tactical diameter at most 5 L, judged on its own'
+    docs: docs/ship.md#manoeuvres
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_12kn.steady_diameter_L
   statement: Steady turning diameter, hard rudder (35 deg) turning circle at 12 kn
   source:
@@ -259,6 +322,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_12kn.speed_ratio
   statement: Steady speed in the turn over the approach speed, hard rudder (35 deg) turning
     circle at 12 kn
@@ -273,6 +343,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_12kn.drift_angle_deg
   statement: Drift angle in the steady turn, hard rudder (35 deg) turning circle at 12 kn
   source:
@@ -286,6 +363,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_22kn.advance_L
   statement: Advance at 90 deg, hard rudder (35 deg) turning circle at 22 kn
   source:
@@ -300,6 +384,13 @@ rows:
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
   stand_in: *id001
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): advance at most 4.5 L, judged on its own'
+    docs: docs/ship.md#manoeuvres
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_22kn.transfer_L
   statement: Transfer at 90 deg, hard rudder (35 deg) turning circle at 22 kn
   source:
@@ -313,6 +404,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_22kn.tactical_diameter_L
   statement: Tactical diameter, hard rudder (35 deg) turning circle at 22 kn
   source:
@@ -327,6 +425,13 @@ rows:
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
   stand_in: *id002
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): tactical diameter at most 5 L, judged on its own'
+    docs: docs/ship.md#manoeuvres
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_22kn.steady_diameter_L
   statement: Steady turning diameter, hard rudder (35 deg) turning circle at 22 kn
   source:
@@ -340,6 +445,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_22kn.speed_ratio
   statement: Steady speed in the turn over the approach speed, hard rudder (35 deg) turning
     circle at 22 kn
@@ -354,6 +466,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port_22kn.drift_angle_deg
   statement: Drift angle in the steady turn, hard rudder (35 deg) turning circle at 22 kn
   source:
@@ -367,6 +486,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the hard-rudder turning circles at 8, 12 and 22
+      kn are plotted in figures of which only captions and axis-tick fragments survive
+      (figs. 6-17 are lost)'
 - id: ship.turning_35port.speed_independence.tactical_diameter_L
   statement: 'The turning circles show no significant speed dependence: tactical diameter
     at 22 kn over that at 8 kn'
@@ -419,6 +545,13 @@ rows:
   stand_in: &id003
     statement: 'IMO MSC.137(76): 20/20 first overshoot at most 25 deg'
     max: 25.0
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): 20/20 first overshoot at most 25 deg, judged on its
+      own'
+    docs: docs/ship.md#manoeuvres
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_8kn.second_overshoot_deg
   statement: Second overshoot, 20/20 zig-zag at 8 kn
   source:
@@ -432,6 +565,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_8kn.initial_turning_time
   statement: Time to the first execute, 20/20 zig-zag at 8 kn
   source:
@@ -445,6 +584,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_8kn.period
   statement: Period (first to third execute), 20/20 zig-zag at 8 kn
   source:
@@ -458,6 +603,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_8kn.period_L
   statement: Period in ship lengths travelled, 20/20 zig-zag at 8 kn
   source:
@@ -471,6 +622,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_12kn.first_overshoot_deg
   statement: First overshoot, 20/20 zig-zag at 12 kn
   source:
@@ -485,6 +642,13 @@ rows:
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
   stand_in: *id003
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): 20/20 first overshoot at most 25 deg, judged on its
+      own'
+    docs: docs/ship.md#manoeuvres
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_12kn.second_overshoot_deg
   statement: Second overshoot, 20/20 zig-zag at 12 kn
   source:
@@ -498,6 +662,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_12kn.initial_turning_time
   statement: Time to the first execute, 20/20 zig-zag at 12 kn
   source:
@@ -511,6 +681,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_12kn.period
   statement: Period (first to third execute), 20/20 zig-zag at 12 kn
   source:
@@ -524,6 +700,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_12kn.period_L
   statement: Period in ship lengths travelled, 20/20 zig-zag at 12 kn
   source:
@@ -537,6 +719,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_22kn.first_overshoot_deg
   statement: First overshoot, 20/20 zig-zag at 22 kn
   source:
@@ -551,6 +739,13 @@ rows:
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
   stand_in: *id003
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): 20/20 first overshoot at most 25 deg, judged on its
+      own'
+    docs: docs/ship.md#manoeuvres
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_22kn.second_overshoot_deg
   statement: Second overshoot, 20/20 zig-zag at 22 kn
   source:
@@ -564,6 +759,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_22kn.initial_turning_time
   statement: Time to the first execute, 20/20 zig-zag at 22 kn
   source:
@@ -577,6 +778,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_22kn.period
   statement: Period (first to third execute), 20/20 zig-zag at 22 kn
   source:
@@ -590,6 +797,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.zigzag_20_20_22kn.period_L
   statement: Period in ship lengths travelled, 20/20 zig-zag at 22 kn
   source:
@@ -603,6 +816,12 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: 'TNO report section 4.1: the three 20/20 zig-zag trials are plotted in figures
+      of which only captions and axis-tick fragments survive (figs. 6-17 are lost)'
 - id: ship.spiral_8kn.course_stable
   statement: 'The ship is course stable at 8 kn: the spiral shows no hysteresis loop (loop
     width at 0 deg of rudder, in r'' = r L/U)'
@@ -632,6 +851,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#spiral-manoeuvres-and-course-stability
+    evidence: 'TNO report fig. 13, the predicted spirals at 8, 12 and 22 kn: only axis
+      fragments survive (rudder angles to 30-40 deg to either side, rate-of-turn ticks
+      0.4, 0.8, 1.2)'
 - id: ship.spiral_12kn.course_stable
   statement: 'The ship is course stable at 12 kn: the spiral shows no hysteresis loop (loop
     width at 0 deg of rudder, in r'' = r L/U)'
@@ -661,6 +887,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#spiral-manoeuvres-and-course-stability
+    evidence: 'TNO report fig. 13, the predicted spirals at 8, 12 and 22 kn: only axis
+      fragments survive (rudder angles to 30-40 deg to either side, rate-of-turn ticks
+      0.4, 0.8, 1.2)'
 - id: ship.spiral_22kn.course_stable
   statement: 'The ship is course stable at 22 kn: the spiral shows no hysteresis loop (loop
     width at 0 deg of rudder, in r'' = r L/U)'
@@ -690,6 +923,13 @@ rows:
   lost: true
   reason: the figure is lost (only its caption and axis ticks survive in the OCR); the measured
     value is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#spiral-manoeuvres-and-course-stability
+    evidence: 'TNO report fig. 13, the predicted spirals at 8, 12 and 22 kn: only axis
+      fragments survive (rudder angles to 30-40 deg to either side, rate-of-turn ticks
+      0.4, 0.8, 1.2)'
 - id: ship.turning_35port_8kn_wind_astern.speed_loss
   statement: 'Turning circle at 8 kn, 35 deg port, true wind 12 m/s, case II, wind from astern:
     speed loss in the turn'
@@ -704,6 +944,12 @@ rows:
   lost: true
   reason: the results of section 4.2 are lost with the end of the OCR; the measured value
     is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#scenarios
+    evidence: 'TNO report section 4.2: the wind cases I-IV are defined, their results
+      are lost with the end of the OCR'
 - id: ship.turning_35port_8kn_wind_astern.steady_diameter_L
   statement: 'Turning circle at 8 kn, 35 deg port, true wind 12 m/s, case II, wind from astern:
     steady loop diameter'
@@ -718,6 +964,12 @@ rows:
   lost: true
   reason: the results of section 4.2 are lost with the end of the OCR; the measured value
     is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#scenarios
+    evidence: 'TNO report section 4.2: the wind cases I-IV are defined, their results
+      are lost with the end of the OCR'
 - id: ship.turning_35port_8kn_wind_head.speed_loss
   statement: 'Turning circle at 8 kn, 35 deg port, true wind 12 m/s, case III, head wind:
     speed loss in the turn'
@@ -732,6 +984,12 @@ rows:
   lost: true
   reason: the results of section 4.2 are lost with the end of the OCR; the measured value
     is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#scenarios
+    evidence: 'TNO report section 4.2: the wind cases I-IV are defined, their results
+      are lost with the end of the OCR'
 - id: ship.turning_35port_8kn_wind_head.steady_diameter_L
   statement: 'Turning circle at 8 kn, 35 deg port, true wind 12 m/s, case III, head wind:
     steady loop diameter'
@@ -746,6 +1004,12 @@ rows:
   lost: true
   reason: the results of section 4.2 are lost with the end of the OCR; the measured value
     is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#scenarios
+    evidence: 'TNO report section 4.2: the wind cases I-IV are defined, their results
+      are lost with the end of the OCR'
 - id: ship.turning_35port_8kn_wind_beam.speed_loss
   statement: 'Turning circle at 8 kn, 35 deg port, true wind 12 m/s, case IV, wind on the
     port beam: speed loss in the turn'
@@ -760,6 +1024,12 @@ rows:
   lost: true
   reason: the results of section 4.2 are lost with the end of the OCR; the measured value
     is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#scenarios
+    evidence: 'TNO report section 4.2: the wind cases I-IV are defined, their results
+      are lost with the end of the OCR'
 - id: ship.turning_35port_8kn_wind_beam.steady_diameter_L
   statement: 'Turning circle at 8 kn, 35 deg port, true wind 12 m/s, case IV, wind on the
     port beam: steady loop diameter'
@@ -774,6 +1044,12 @@ rows:
   lost: true
   reason: the results of section 4.2 are lost with the end of the OCR; the measured value
     is shown for reference
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#scenarios
+    evidence: 'TNO report section 4.2: the wind cases I-IV are defined, their results
+      are lost with the end of the OCR'
 - id: ship.crash_stop_8kn.track_reach_L
   statement: Track reach, crash stop (full ahead to full astern) from 8 kn
   source:
@@ -790,6 +1066,12 @@ rows:
   stand_in:
     statement: 'IMO MSC.137(76): track reach at most 15 L'
     max: 15.0
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): track reach at most 15 L, judged on its own'
+    docs: docs/ship.md#manoeuvres
+    evidence: the surviving report has no stopping manoeuvre (the crash stop is project-defined),
+      so there is no figure to compare
 - id: ship.crash_stop_8kn.head_reach_L
   statement: Head reach, crash stop (full ahead to full astern) from 8 kn
   source:
@@ -803,6 +1085,12 @@ rows:
   lost: true
   reason: the surviving report has no stopping manoeuvre; the measured value is shown against
     the IMO stand-in where there is one
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: the surviving report has no stopping manoeuvre (the crash stop is project-defined),
+      so there is no figure to compare
 - id: ship.crash_stop_8kn.time_to_stop
   statement: Time to dead in the water, crash stop (full ahead to full astern) from 8 kn
   source:
@@ -816,6 +1104,12 @@ rows:
   lost: true
   reason: the surviving report has no stopping manoeuvre; the measured value is shown against
     the IMO stand-in where there is one
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: the surviving report has no stopping manoeuvre (the crash stop is project-defined),
+      so there is no figure to compare
 - id: ship.crash_stop_12kn.track_reach_L
   statement: Track reach, crash stop (full ahead to full astern) from 12 kn
   source:
@@ -832,6 +1126,12 @@ rows:
   stand_in:
     statement: 'IMO MSC.137(76): track reach at most 15 L'
     max: 15.0
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): track reach at most 15 L, judged on its own'
+    docs: docs/ship.md#manoeuvres
+    evidence: the surviving report has no stopping manoeuvre (the crash stop is project-defined),
+      so there is no figure to compare
 - id: ship.crash_stop_12kn.head_reach_L
   statement: Head reach, crash stop (full ahead to full astern) from 12 kn
   source:
@@ -845,6 +1145,12 @@ rows:
   lost: true
   reason: the surviving report has no stopping manoeuvre; the measured value is shown against
     the IMO stand-in where there is one
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: the surviving report has no stopping manoeuvre (the crash stop is project-defined),
+      so there is no figure to compare
 - id: ship.crash_stop_12kn.time_to_stop
   statement: Time to dead in the water, crash stop (full ahead to full astern) from 12 kn
   source:
@@ -858,6 +1164,12 @@ rows:
   lost: true
   reason: the surviving report has no stopping manoeuvre; the measured value is shown against
     the IMO stand-in where there is one
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: the surviving report has no stopping manoeuvre (the crash stop is project-defined),
+      so there is no figure to compare
 - id: ship.crash_stop_22kn.track_reach_L
   statement: Track reach, crash stop (full ahead to full astern) from 22 kn
   source:
@@ -874,6 +1186,12 @@ rows:
   stand_in:
     statement: 'IMO MSC.137(76): track reach at most 15 L'
     max: 15.0
+  cause:
+    kind: substitute
+    substitute: 'IMO MSC.137(76): track reach at most 15 L, judged on its own'
+    docs: docs/ship.md#manoeuvres
+    evidence: the surviving report has no stopping manoeuvre (the crash stop is project-defined),
+      so there is no figure to compare
 - id: ship.crash_stop_22kn.head_reach_L
   statement: Head reach, crash stop (full ahead to full astern) from 22 kn
   source:
@@ -887,6 +1205,12 @@ rows:
   lost: true
   reason: the surviving report has no stopping manoeuvre; the measured value is shown against
     the IMO stand-in where there is one
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: the surviving report has no stopping manoeuvre (the crash stop is project-defined),
+      so there is no figure to compare
 - id: ship.crash_stop_22kn.time_to_stop
   statement: Time to dead in the water, crash stop (full ahead to full astern) from 22 kn
   source:
@@ -900,3 +1224,9 @@ rows:
   lost: true
   reason: the surviving report has no stopping manoeuvre; the measured value is shown against
     the IMO stand-in where there is one
+  cause:
+    kind: substitute
+    substitute: 'no published figure: the measured value is listed for reference'
+    docs: docs/ship.md#known-limits
+    evidence: the surviving report has no stopping manoeuvre (the crash stop is project-defined),
+      so there is no figure to compare
