@@ -97,9 +97,11 @@ def _fmt(v):
 
 
 def cause_parts(cause):
-    """(kind, evidence, substitute, docs, sibling) of a cause, '' where it has none."""
-    return tuple(cause.get(k) or '' for k in ('kind', 'evidence', 'substitute', 'docs',
-                                              'sibling'))
+    """(kind, evidence without its full stop, substitute, docs, sibling) of a cause, '' where
+    it has none."""
+    kind, evidence, substitute, docs, sib = (cause.get(k) or '' for k in (
+        'kind', 'evidence', 'substitute', 'docs', 'sibling'))
+    return kind, evidence.strip().rstrip('.'), substitute, docs, sib
 
 
 def row_cells(r):
@@ -141,7 +143,7 @@ def count_rows(doc):
 
 def _md_cause(r, docs_root):
     kind, evidence, substitute, docs, sib = map(_md_escape, cause_parts(r['cause']))
-    text = f'{kind}: {evidence}'
+    text = f'{kind}: {evidence}.'
     if substitute:
         text += f' Substitute: {substitute}.'
     if docs:
@@ -201,7 +203,7 @@ details{margin:0.4em 0}.reason{color:#555}"""
 def _html_cause(r, docs_root):
     e = html.escape
     kind, evidence, substitute, docs, sib = cause_parts(r['cause'])
-    text = f'<br><b>{e(kind)}</b>: {e(evidence)}'
+    text = f'<br><b>{e(kind)}</b>: {e(evidence)}.'
     if substitute:
         text += f' Substitute: {e(substitute)}.'
     if docs:
