@@ -96,12 +96,19 @@ def _fmt(v):
     return str(v)
 
 
-def cause_parts(cause):
-    """(kind, evidence without its full stop, substitute, docs, sibling) of a cause, '' where
-    it has none."""
-    kind, evidence, substitute, docs, sib = (cause.get(k) or '' for k in (
-        'kind', 'evidence', 'substitute', 'docs', 'sibling'))
-    return kind, evidence.strip().rstrip('.'), substitute, docs, sib
+def cause_text(cause, docs_root, fmt):
+    """A row's cause as text: its kind, evidence, substitute, docs link and sibling, in the
+    format `fmt` (MARKDOWN or HTML: escape, emphasis, link(href, text), sibling(id))."""
+    escape, emphasis, link, sibling = fmt
+    evidence = (cause.get('evidence') or 'not yet explained').strip().rstrip('.')
+    text = f"{emphasis(escape(cause['kind']))}: {escape(evidence)}."
+    if cause.get('substitute'):
+        text += f" Substitute: {escape(cause['substitute'])}."
+    if cause.get('docs'):
+        text += ' ' + link(f"{docs_root}/{cause['docs']}", cause['docs'])
+    if cause.get('sibling'):
+        text += f" Sibling: {sibling(cause['sibling'])}."
+    return text
 
 
 def row_cells(r):
@@ -122,6 +129,13 @@ def _md_escape(text):
     return str(text).replace('|', '\\|').replace('\n', ' ')
 
 
+MARKDOWN = (_md_escape, lambda t: t, lambda href, t: f'[{_md_escape(t)}]({href})',
+            lambda rid: f'`{rid}`')
+HTML = (html.escape, lambda t: f'<b>{t}</b>',
+        lambda href, t: f'<a href="{html.escape(href)}">{html.escape(t)}</a>',
+        lambda rid: f'<a href="#row-{html.escape(rid)}"><code>{html.escape(rid)}</code></a>')
+
+
 INTRO = ('Expected values and tolerances come from `ros_ws/src/vessel_sim/validation/`, fixed '
          'before the first measurement. A lost row is listed with the measured value for '
          'reference, never judged; its stand-in, where one exists, is judged separately. Every '
@@ -139,18 +153,6 @@ def count_rows(doc):
     """[(label, counts)] of the vessels with rows, then all."""
     return [(TITLES[v], doc['vessels'][v]) for v in VESSELS if doc['vessels'][v]['total']] + \
         [('all', doc['counts'])]
-
-
-def _md_cause(r, docs_root):
-    kind, evidence, substitute, docs, sib = map(_md_escape, cause_parts(r['cause']))
-    text = f'{kind}: {evidence}.'
-    if substitute:
-        text += f' Substitute: {substitute}.'
-    if docs:
-        text += f' [{docs}]({docs_root}/{docs})'
-    if sib:
-        text += f' Sibling: `{sib}`.'
-    return text
 
 
 def write_markdown(doc, path):
@@ -176,7 +178,8 @@ def write_markdown(doc, path):
         for r in rows:
             st, docs, section, exp, tol, reason, meas, res = map(_md_escape, row_cells(r))
             link = f"[{docs}]({doc['docs_root']}/{docs})"
-            cause = f"; {_md_cause(r, doc['docs_root'])}" if r.get('cause') else ''
+            cause = f"; {cause_text(r['cause'], doc['docs_root'], MARKDOWN)}" \
+                if r.get('cause') else ''
             lines.append(f"| `{r['id']}` | {st} | {link} ({section}) | {exp} | "
                          f"{tol}; {reason} | {meas} | **{res}**{cause} |")
         lines.append('')
@@ -198,19 +201,6 @@ td,th{border:1px solid #bbb;padding:0.25em 0.4em;vertical-align:top}th{backgroun
 td.pass{background:#d9f2d9}td.fail{background:#f8d0d0}td.lost{background:#e8e8e8}
 td.error{background:#ffe0a0}code{font-size:0.95em}img{max-width:100%;margin:0.3em 0}
 details{margin:0.4em 0}.reason{color:#555}"""
-
-
-def _html_cause(r, docs_root):
-    e = html.escape
-    kind, evidence, substitute, docs, sib = cause_parts(r['cause'])
-    text = f'<br><b>{e(kind)}</b>: {e(evidence)}.'
-    if substitute:
-        text += f' Substitute: {e(substitute)}.'
-    if docs:
-        text += f' <a href="{e(docs_root + "/" + docs)}">{e(docs)}</a>'
-    if sib:
-        text += f' Sibling: <a href="#row-{e(sib)}"><code>{e(sib)}</code></a>.'
-    return text
 
 
 def _html_counts(doc):
@@ -245,7 +235,8 @@ def write_html(doc, path):
                    '<th>tolerance and reason</th><th>measured</th><th>result</th></tr>')
         for r in rows:
             st, docs, section, exp, tol, reason, meas, res = row_cells(r)
-            cause = _html_cause(r, doc['docs_root']) if r.get('cause') else ''
+            cause = '<br>' + cause_text(r['cause'], doc['docs_root'], HTML) \
+                if r.get('cause') else ''
             out.append(f"<tr id=\"row-{e(r['id'])}\"><td><code>{e(r['id'])}</code></td>"
                        f"<td>{e(st)}</td>"
                        f"<td><a href=\"{e(doc['docs_root'] + '/' + docs)}\">{e(docs)}</a><br>"
