@@ -236,7 +236,7 @@ def main(argv=None):
 
 
 def compare_derivatives(old_root, new_root, tmp, pattern, samples):
-    from vessel_sim.models import model_class
+    from vessel_sim.registry import model_class
     from vessel_sim.config import load_vessel_config
     cases = [c for c in CASES if not pattern or fnmatch.fnmatch(c[0], pattern)
              or fnmatch.fnmatch(c[1], pattern)]
@@ -262,7 +262,7 @@ def compare_derivatives(old_root, new_root, tmp, pattern, samples):
         for key, label in (('xdot', 'derivatives'), ('step', 'RK4 step'), ('truth', 'truth')):
             r = relative(new[f'{i}.{key}'], old[f'{i}.{key}'],
                          wrap=(5,) if key == 'step' else ())
-            names = TRUTH_NAMES if key == 'truth' else STATE_NAMES[case['vessel']]
+            names = TRUTH_NAMES if key == 'truth' else [str(n) for n in old[f'{i}.names']]
             parts.append(f'{label} {worst(r, names)}')
         print(f'{case["name"]:32s} ' + ', '.join(parts))
 
@@ -286,7 +286,7 @@ def compare_trajectories(old_root, new_root, tmp, pattern):
         parts = []
         for label, spec in figures:
             new = run_worker(new_root, 'new', spec, tmp)
-            names = STATE_NAMES[job['vessel']][:old['x'].shape[1]]
+            names = [str(n) for n in old['state_names']]
             r = trajectory_relative(new['x'], old['x'], state_groups(names), wrap=(5,))
             labels = [str(n) for n in old['sensor_names']]
             s = trajectory_relative(new['sensors'], old['sensors'],
@@ -297,13 +297,11 @@ def compare_trajectories(old_root, new_root, tmp, pattern):
               + '; '.join(parts))
 
 
-STATE_NAMES = {
-    'rov': 'north east down roll pitch heading u v w p q r W1 W2 W3 W4'.split(),
-    'submarine': 'north east down roll pitch heading u v w p q r stern fairwater rudder '
-                 'tank_aux tank_fwd tank_aft'.split(),
-    'ship': 'north east down roll pitch heading u v w p q r rudder valve steam shaft'.split(),
-    'hydrofoil': 'north east down roll pitch heading u v w p q r flapF flapM flapP flapS'.split(),
-}
+def state_names(model):
+    """The names of a model's state vector: the twelve rigid-body ones, then its own."""
+    return 'north east down roll pitch heading u v w p q r'.split() + list(model.extra_state_names)
+
+
 TRUTH_NAMES = 'fx fy fz water_u water_v water_w'.split()
 
 
@@ -341,6 +339,7 @@ def derivatives_worker(root, job):
             step.append(rk4_step(model, t, x.copy(), cmd, env, sim.dt))
         result[f'{i}.xdot'], result[f'{i}.step'] = np.array(xdot), np.array(step)
         result[f'{i}.truth'] = np.array(truth)
+        result[f'{i}.names'] = np.array(state_names(model), dtype=str)
     return result
 
 
@@ -384,6 +383,7 @@ def trajectory_worker(root, job):
     return {'x': np.array(xs), 'sensors': np.nan_to_num(sensors, nan=0.0, posinf=1e300,
                                                         neginf=-1e300),
             'sensor_names': np.array(sensor_names or [], dtype=str),
+            'state_names': np.array(state_names(sim.model), dtype=str),
             'cmd_k': np.array(cmd_k, dtype=int),
             'cmd_values': np.array(cmd_values, dtype=float).reshape(len(cmd_k), sum(sizes)),
             'source': np.array(source), 'closed_loop': np.array(closed_loop)}

@@ -2,14 +2,14 @@
 test_tf_tree.py) and their messages decoded, for tests that look into what a bag holds."""
 from rclpy.serialization import deserialize_message
 
+from vessel_sim import registry
 from vessel_sim.bag.reader import Bag
 from vessel_sim.runtime import library
 from vessel_sim.runtime.cdr import message_class
 from vessel_sim.scenario import load_scenario
 
-# each vessel's reference scenario
-REFERENCE = {'rov': 'rov_station_keeping', 'submarine': 'submarine_s9_depth_keeping',
-             'ship': 'ship_heading_30stbd_22kn', 'hydrofoil': 'hydrofoil_s1_height_step_up'}
+# each vessel's reference scenario (its manifest's)
+REFERENCE = {name: m.reference.scenario for name, m in registry.vessels().items()}
 
 
 def library_bag(out_dir, scenario, duration):

@@ -22,6 +22,7 @@ from vessel_msgs.msg import (ActuatorState, BallastCommand, ControlSurfaces, Foi
                              LockstepAnnouncement, PropulsionCommand, ThrusterCommand, TrimStatus,
                              VesselState)
 
+from vessel_sim import registry
 from vessel_sim.bag.msgdefs import msg_text
 from vessel_sim.runtime.cdr import encoder, serialize
 
@@ -123,7 +124,7 @@ def test_whole_message_packers_equal_the_field_by_field_encoding(cls):
         assert packed.encode(values) == packed.encode(values) == plain.encode(values)
 
 
-@pytest.mark.parametrize('vessel', ['rov', 'submarine', 'ship', 'hydrofoil'])
+@pytest.mark.parametrize('vessel', registry.names())
 def test_actuator_state_from_a_model_equals_the_message_built_from_it(vessel):
     from vessel_sim.runtime import convert
     from vessel_sim.simulation import Simulation

@@ -13,6 +13,7 @@ from sensor_msgs.msg import Imu
 from tf2_msgs.msg import TFMessage
 
 from rpy import rpy_matrix
+from vessel_sim import registry
 from vessel_sim import frames
 from vessel_sim.description.tree import WORLD_FRAME
 from vessel_sim.description.urdf import robot_description
@@ -20,7 +21,7 @@ from vessel_sim.models.base import ParameterError
 from vessel_sim.param_reader import ParamReader
 from vessel_sim.runtime.vessel import VesselPlant
 
-VESSELS = ('rov', 'submarine', 'ship', 'hydrofoil')
+VESSELS = registry.names()
 FT = 0.3048
 
 

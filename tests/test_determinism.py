@@ -11,15 +11,12 @@ import subprocess
 import pytest
 
 from graph import ROOT, RosGraph
+from vessel_sim import registry
 from vessel_sim.bag.payloads import differences, payloads
 
-# (scenario, overrides): a short closed loop per vessel
-CASES = {
-    'rov': ('rov_station_keeping', ['duration=20']),
-    'submarine': ('submarine_s9_depth_keeping', ['duration=10']),
-    'ship': ('ship_heading_30stbd_22kn', ['duration=20']),
-    'hydrofoil': ('hydrofoil_s1_height_step_up', ['duration=4']),
-}
+# (scenario, overrides): a short closed loop per vessel, its reference scenario's check run
+CASES = {name: (m.reference.scenario, [f'duration={m.reference.check:g}'])
+         for name, m in registry.vessels().items()}
 # worlds of several vessels, for the library loop's comparison with the graph
 WORLDS = {
     'fleet': ('rov_fleet_10', ['duration=5']),

@@ -19,10 +19,11 @@ from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from vessel_msgs.msg import PropulsionCommand, VesselState
 
 from graph import ROOT, RosGraph
+from vessel_sim import registry
 from vessel_sim.runtime.vessel import COMMAND_TOPICS
 from vessel_sim.tools.ros2run import executable_path
 
-VESSELS = ('rov', 'submarine', 'ship', 'hydrofoil')
+VESSELS = registry.names()
 QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
                  history=HistoryPolicy.KEEP_LAST)
 MODE_OF_FIELD = {'shaft_speed': PropulsionCommand.SHAFT_SPEED,

@@ -6,7 +6,7 @@ import pytest
 
 from hydrofoil_loop import build
 from vessel_sim.config import load_vessel_config
-from vessel_sim.models import model_class
+from vessel_sim.registry import model_class
 from vessel_sim.models.base import ParameterError
 from vessel_sim.models.hydrofoil import FLAPS, HydrofoilModel
 

@@ -12,6 +12,7 @@ import pytest
 
 from graph import ROOT
 from library_runs import REFERENCE, decoded, library_bag
+from vessel_sim import registry
 
 LAYOUTS = os.path.join(ROOT, 'ros_ws', 'src', 'vessel_sim', 'layouts')
 # FoxQL scalar functions a path may end with (docs.foxglove.dev, "FoxQL", functions)
@@ -66,9 +67,9 @@ def tf_frames(msgs):
     return out
 
 
-@pytest.mark.parametrize('vessel', list(REFERENCE))
+@pytest.mark.parametrize('vessel', [n for n, m in registry.vessels().items() if m.layout])
 def test_layout_names_only_what_the_reference_bag_holds(bags, vessel):
-    with open(os.path.join(LAYOUTS, f'{vessel}.json')) as f:
+    with open(registry.path_of(registry.vessel(vessel).layout, LAYOUTS)) as f:
         layout = json.load(f)
     bag, msgs = bags(vessel)
     config = layout['configById']

@@ -7,17 +7,19 @@ import numpy as np
 import pytest
 
 from library_runs import REFERENCE
+from vessel_sim import registry
 from vessel_sim.bag.series import read_series
 from vessel_sim.scenario import load_scenario
 from vessel_sim.tools.run import run_library, summarise
 
-# long enough for each vessel's measures to exist (the ROV's settle after 30 s)
-DURATION = {'rov': 35, 'submarine': 20, 'ship': 40, 'hydrofoil': 6}
+# twice its check run: long enough for each vessel's measures to exist (the ROV's settle after
+# 30 s)
+DURATION = {name: 2 * m.reference.check for name, m in registry.vessels().items()}
 
 
 @pytest.mark.parametrize('vessel', sorted(REFERENCE))
 def test_memory_and_bag_give_the_same_measures(vessel, tmp_path):
-    world = load_scenario(REFERENCE[vessel], [f'duration={DURATION[vessel]}', 'plots=null'])
+    world = load_scenario(REFERENCE[vessel], [f'duration={DURATION[vessel]:g}', 'plots=null'])
     memory, wall = run_library(world, str(tmp_path / 'run'), show_progress=False)
     bag = read_series(str(tmp_path / 'run' / 'bag'))
     assert set(memory) == set(bag)

@@ -13,6 +13,7 @@ from tf2_msgs.msg import TFMessage
 from vessel_msgs.msg import ActuatorState, ThrusterCommand, VesselState
 
 from graph import PROBE
+from vessel_sim import registry
 from vessel_sim.tools.ros2run import executable_path
 
 ROV_ENV = '{"current": {"speed": 0.3, "direction": 1.5708}, "seabed_depth": 15.0, ' \
@@ -112,7 +113,7 @@ def test_invalid_parameter_exits_with_one_line(param, value, needle, tmp_path):
     assert needle in lines[0] and 'allowed' in lines[0]
 
 
-@pytest.mark.parametrize('vessel', ['rov', 'submarine', 'ship', 'hydrofoil'])
+@pytest.mark.parametrize('vessel', registry.names())
 def test_every_vessel_starts_with_nothing_but_its_name(ros_graph, vessel):
     """Defaults that start: the state rate and every other default follow from the model."""
     odom = ros_graph.collect(Odometry, f'/{vessel}/odom', 1000)

@@ -23,6 +23,8 @@ import subprocess
 
 import pytest
 
+from vessel_sim import registry
+
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
 
 # A build machine's absolute directories (not inside a longer path or a URL), the model notes'
@@ -189,9 +191,9 @@ def test_every_docs_citation_and_markdown_link_resolves(texts):
 
 
 def test_the_docs_pages_are_there(texts):
-    for page in ('README', 'rov', 'ship', 'submarine', 'hydrofoil', 'lockstep',
-                 'frames-and-units'):
-        assert f'docs/{page}.md' in texts
+    for page in ['docs/README.md', 'docs/lockstep.md', 'docs/frames-and-units.md'] + \
+            [m.docs for m in registry.vessels().values() if m.docs.startswith('docs/')]:
+        assert page in texts, page
 
 
 # ---- the checks themselves catch what they are for -----------------------------------------

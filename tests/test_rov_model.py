@@ -9,7 +9,7 @@ import pytest
 
 from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
-from vessel_sim.models import model_class
+from vessel_sim.registry import model_class
 from vessel_sim.models.base import ParameterError, rk4_step
 from vessel_sim.models.products import kinematics
 from vessel_sim.models.rov import RovModel

@@ -23,6 +23,11 @@ from vessel_sim.description.tree import WORLD_FRAME
 CASES = {**{v: (s, 3.0) for v, s in REFERENCE.items()},
          'two_vessels': ('mixed_ship_passes_rov', 3.0)}
 VESSELS = {'two_vessels': ('ship', 'rov')}      # else the one vessel, named as its kind
+# headed messages of no frame: actuator positions, joint angles, conditions, commands to surfaces,
+# scalar setpoints
+FRAMELESS = {'ActuatorState', 'JointState', 'DiagnosticArray', 'ControlSurfaces', 'FoilFlaps',
+             'BallastCommand', 'PropulsionCommand', 'DepthPitchSetpoint', 'HeadingSetpoint',
+             'HeightPitchRollSetpoint', 'TrimStatus'}
 
 
 @pytest.fixture(scope='module')
@@ -85,8 +90,11 @@ def test_every_frame_a_message_names_leads_to_its_odom(runs, case):
         assert {f'/{ns}/{t}' for t in ('odom', 'state', 'imu/data')} <= named
     if case in VESSELS:                        # and the controllers' and allocators'
         assert {'/rov/cmd/wrench', '/rov/cmd/thrusters', '/rov/cmd/wrench_achieved'} <= named
-    assert len(named) >= {'rov': 9, 'submarine': 5, 'ship': 6, 'hydrofoil': 4,
-                          'two_vessels': 14}[case], sorted(named)
+    # every other message with a header names a frame, unless it holds no spatial quantity
+    unnamed = {topic for topic, items in msgs.items() if topic not in named and items
+               and hasattr(items[0][1], 'header')
+               and type(items[0][1]).__name__ not in FRAMELESS}
+    assert not unnamed, sorted(unnamed)
 
 
 def _urdf(msgs, ns):

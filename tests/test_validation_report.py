@@ -13,7 +13,8 @@ import pytest
 import yaml
 
 from vessel_sim.models.base import ParameterError
-from vessel_sim.validation.statements import check_row, convert, load_rows, parse_value, selected
+from vessel_sim.validation.statements import (check_row, convert, load_rows, parse_value, selected,
+                                              vessels as statement_vessels)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIELDS = {'id', 'vessel', 'statement', 'source', 'scenario', 'set', 'measure', 'expected',
@@ -123,7 +124,7 @@ def statements(tmp_path, rows):
     """A statement directory holding `rows` (each with its vessel) and nothing else."""
     data = tmp_path / 'statements'
     data.mkdir(parents=True)
-    for vessel in ('rov', 'submarine', 'ship', 'hydrofoil'):
+    for vessel in statement_vessels():
         chosen = [{k: v for k, v in r.items() if k != 'vessel'} for r in rows
                   if r['vessel'] == vessel]
         (data / f'{vessel}.yaml').write_text(yaml.safe_dump({'rows': chosen}))
@@ -176,7 +177,7 @@ def test_a_crashed_run_gives_exit_1_and_error_rows(tmp_path):
 
 def test_statement_files_load_and_every_lost_row_has_no_expected_value():
     rows = load_rows()
-    assert {r['vessel'] for r in rows} == {'rov', 'submarine', 'ship', 'hydrofoil'}
+    assert {r['vessel'] for r in rows} == set(statement_vessels()) and len(rows) > 100
     for r in rows:
         assert (r.get('expected') is None) or not r.get('lost')
     coefficients = [r['id'] for r in selected(rows, 'hydrofoil.linear.C[0-9]')]

@@ -23,14 +23,14 @@ setup(
             'heading = vessel_control.nodes.heading:main',
             'foil_height = vessel_control.nodes.foil_height:main',
         ],
-        # each executable's Law, loaded without rclpy (vessel_sim/runtime/law.py law_class)
-        'vessel_sim.laws': [
-            'thrust_allocator = vessel_control.controllers.thrust_allocator:ThrustAllocator',
-            'station_keeping = vessel_control.controllers.station_keeping:StationKeeping',
-            'depth_pitch = vessel_control.controllers.depth_pitch:DepthPitch',
-            'trim = vessel_control.controllers.trim:Trim',
-            'heading = vessel_control.controllers.heading:Heading',
-            'foil_height = vessel_control.controllers.foil_height:FoilHeight',
+        # each executable's Law, loaded without rclpy (vessel_sim/registry.py law_class)
+        'vessel_sim.plugins': [
+            'law.thrust_allocator = vessel_control.controllers.thrust_allocator:ThrustAllocator',
+            'law.station_keeping = vessel_control.controllers.station_keeping:StationKeeping',
+            'law.depth_pitch = vessel_control.controllers.depth_pitch:DepthPitch',
+            'law.trim = vessel_control.controllers.trim:Trim',
+            'law.heading = vessel_control.controllers.heading:Heading',
+            'law.foil_height = vessel_control.controllers.foil_height:FoilHeight',
         ],
     },
 )

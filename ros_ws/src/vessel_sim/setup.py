@@ -30,9 +30,20 @@ setup(
             'manoeuvre = vessel_sim.nodes.manoeuvre:main',
             'container = vessel_sim.nodes.container:main',
         ],
-        # each executable's Law, loaded without rclpy (vessel_sim/runtime/law.py law_class)
-        'vessel_sim.laws': [
-            'manoeuvre = vessel_sim.runtime.manoeuvre_driver:ManoeuvreDriver',
+        # the vessels, sensors and laws a run can name (vessel_sim/registry.py): a vessel's
+        # manifest, a sensor class by its type, an executable's Law (loaded without rclpy)
+        'vessel_sim.plugins': [
+            'vessel.rov = vessel_sim.vessels.rov:VESSEL',
+            'vessel.submarine = vessel_sim.vessels.submarine:VESSEL',
+            'vessel.ship = vessel_sim.vessels.ship:VESSEL',
+            'vessel.hydrofoil = vessel_sim.vessels.hydrofoil:VESSEL',
+            'sensor.imu = vessel_sim.sensors.imu:Imu',
+            'sensor.pressure = vessel_sim.sensors.pressure:Pressure',
+            'sensor.dvl = vessel_sim.sensors.dvl:Dvl',
+            'sensor.range = vessel_sim.sensors.range_sensor:RangeSensor',
+            'sensor.gnss = vessel_sim.sensors.gnss:Gnss',
+            'sensor.anemometer = vessel_sim.sensors.anemometer:Anemometer',
+            'law.manoeuvre = vessel_sim.runtime.manoeuvre_driver:ManoeuvreDriver',
         ],
     },
 )

@@ -1,6 +1,7 @@
 """Vessel parameter files: locate, load, apply overrides, convert units. No ROS imports.
 
-A vessel file `params/<vessel>.yaml` has the sections `model` (passed to the model class),
+A vessel's file (its manifest's `params`, vessel_sim/registry.py: params/<vessel>.yaml for this
+package's vessels) has the sections `model` (passed to the model class),
 `sensors` (one entry per emulated sensor) and optionally `environment` and `initial` defaults.
 Overrides are flat dotted keys, e.g. {'model.mass_surge': 110.0, 'sensors.imu.rate': 50}.
 """
@@ -10,6 +11,7 @@ import os
 import yaml
 
 from .models.base import ParameterError
+from .registry import path_of, vessel as manifest
 from .units import convert_tree
 
 _SOURCE_PARAMS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'params')
@@ -41,37 +43,38 @@ SECTIONS = ('model', 'sensors', 'environment', 'initial')
 def load_vessel_config(vessel, path=None, overrides=None):
     """Load a vessel's parameter file, apply dotted overrides, convert unit strings to SI.
 
-    The vessel's own file (params/<vessel>.yaml) is the schema of its model: a model key that
+    The vessel's own file (its manifest's) is the schema of its model: a model key that
     it does not have, in another file or in an override (`model.inertia_sway2`), is an error
     naming it. Sensors, the environment and the initial state check their own keys."""
-    default = os.path.join(params_dir(), f'{vessel}.yaml')
+    default = path_of(manifest(vessel).params, params_dir())
     path = path or default
     if not os.path.isfile(path):
         raise FileNotFoundError(f"no parameter file for vessel '{vessel}': {path}")
     tree = load_yaml(path)
     schema = tree if path == default else load_yaml(default)
+    name = os.path.basename(default)     # named in an unknown key's error
     for key in tree:
         if key not in SECTIONS:
             raise ParameterError(key, tree[key], 'a section of a parameter file: ' +
                                  ', '.join(SECTIONS))
     for key in (tree.get('model') or {}):
-        _known(schema, ['model', key], f'model.{key}', tree['model'][key], vessel)
+        _known(schema, ['model', key], f'model.{key}', tree['model'][key], name)
     for key, value in (overrides or {}).items():
         if key.split('.')[0] not in SECTIONS:
             raise ParameterError(key, value, 'model.*, sensors.*, environment.* or initial.*')
         if key.startswith('model.'):
-            _known(schema, key.split('.'), key, value, vessel)
+            _known(schema, key.split('.'), key, value, name)
         set_dotted(tree, key, value)
     return convert_tree(tree)
 
 
-def _known(schema, parts, name, value, vessel):
+def _known(schema, parts, name, value, schema_file):
     node = schema
     for i, part in enumerate(parts):
         if not isinstance(node, dict) or part not in node:
             keys = sorted(node) if isinstance(node, dict) else []
             raise ParameterError(name, value, f'a key of {".".join(parts[:i]) or "the file"} '
-                                 f'in params/{vessel}.yaml ({", ".join(map(str, keys[:12]))}'
+                                 f'in {schema_file} ({", ".join(map(str, keys[:12]))}'
                                  f'{", ..." if len(keys) > 12 else ""})')
         node = node[part]
 

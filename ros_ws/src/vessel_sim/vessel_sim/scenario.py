@@ -164,9 +164,8 @@ def _vessel(entry, path):
             raise ParameterError(prefix + str(key), value, 'one of ' + ', '.join(allowed) +
                                  (f' (or a world key: {world})' if world else ''))
         v[key] = value
-    from .models import MODELS
-    if v['vessel'] not in MODELS:
-        raise ParameterError(prefix + 'vessel', v['vessel'], 'one of ' + ', '.join(sorted(MODELS)))
+    from .registry import vessel
+    vessel(v['vessel'], prefix + 'vessel')
     if path and (not isinstance(v['name'], str) or not v['name'].strip('/') or
                  '/' in v['name'].strip('/')):
         raise ParameterError(prefix + 'name', v['name'], 'a namespace name such as rov1')

@@ -16,8 +16,8 @@ import numpy as np
 from .commands import check_command
 from .config import load_vessel_config
 from .environment.world import Environment
-from .models import model_class
 from .models.base import ParameterError, rk4_step
+from .registry import model_class
 from .sensors.factory import make_sensors
 
 

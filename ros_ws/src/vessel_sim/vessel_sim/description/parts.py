@@ -3,7 +3,8 @@ ROS). Every length is in base_link (FLU, origin at the model's reference point, 
 parameter file has no number, the source is the vessel's docs page or a stated choice (visual
 only: no model reads these shapes). docs/frames-and-units.md#tf-and-the-robot-description.
 
-`robot_parts(kind, model_params)` -> (visuals of base_link, [Link], size of a sensor's marker).
+One function per vessel, named by its manifest's `description` (vessel_sim/registry.py):
+f(model params SI, {name: Sensor}) -> (visuals of base_link, [Link], size of a sensor's marker).
 A movable surface is a revolute Link whose position is the actuator state's value
 (`state` = (section, key) of VesselModel.actuator_state), with the sign of ControlSurfaces.msg /
 FoilFlaps.msg: rudder positive trailing edge to starboard (bow to starboard) about +z; planes and
@@ -69,7 +70,7 @@ ROV_FRAME = (1.0, 0.8, 0.5)    # [m] L x W x H, docs/rov.md#source-study (first 
 ROV_DUCT = 0.2                 # [m] thruster duct length [choice, visual only]
 
 
-def rov(p):
+def rov(p, sensors):
     links = []
     d = float(p['propeller_diameter'])                       # params: 0.15 m (momentum theory)
     # thrusters (docs/rov.md#layout-and-configuration-matrix): F1/F2 on their lateral arms, F3/F4
@@ -95,7 +96,7 @@ def _lever(moment, force, fallback):
     return -moment / force if force else fallback
 
 
-def submarine(p):
+def submarine(p, sensors):
     length = float(p['length'])                              # l, params: 150 ft (substitute)
     c = p['coefficients']
     # hull: the cylinder of the boat's displaced volume m' l^3 / 2 (m = m' rho/2 l^3,
@@ -138,7 +139,7 @@ SHIP_CG_FROM_AP = 101.16       # [m] docs/ship.md#parameters (rudder_lever row)
 SHIP_RUDDER_HINGE = 0.367      # fraction of the mean chord from the leading edge, same row
 
 
-def ship(p):
+def ship(p, sensors):
     length, breadth, draught = (float(p[k]) for k in ('length', 'breadth', 'draught'))
     # the 3-DOF model keeps the CG at the waterline (z = 0) [choice]; the hull spans L_pp from
     # the aft perpendicular, 101.16 m aft of the CG
@@ -176,8 +177,10 @@ HYDROFOIL_DEPTH = to_si('12 ft')     # clear of the water at the foilborne heigh
 FLAP_CHORD = 0.3                     # flap fraction of the panel chord [choice, visual only]
 
 
-def hydrofoil(p, bow_x):
-    """`bow_x`: the bow's x, the height sensor's arm (68 ft) [choice: the sensor at the bow]."""
+def hydrofoil(p, sensors):
+    # the bow's x: the height sensor's arm (68 ft) [choice: the sensor at the bow]
+    arms = [s.position[0] for s in sensors.values() if getattr(s, 'kind', '') == 'height']
+    bow_x = arms[0] if arms else 0.5 * HYDROFOIL_LENGTH
     hull = _box((HYDROFOIL_LENGTH, HYDROFOIL_BEAM, HYDROFOIL_DEPTH),
                 (bow_x - 0.5 * HYDROFOIL_LENGTH, 0.0, -HYDROFOIL_KEEL + 0.5 * HYDROFOIL_DEPTH))
     xf, zf, xa, za = (float(p[k]) for k in ('forward_x', 'forward_z', 'aft_x', 'aft_z'))
@@ -213,11 +216,3 @@ def hydrofoil(p, bow_x):
                             (x, -y, -(HYDROFOIL_KEEL + 0.5 * height)), 'foil'))
     return tuple(visuals), links, 0.02 * HYDROFOIL_LENGTH
 
-
-def robot_parts(kind, params, sensors):
-    """(base_link visuals, [Link], sensor marker size [m]) of a vessel of `kind`; `params`: its
-    model parameters in SI (VesselModel.params), `sensors`: {name: Sensor}."""
-    if kind == 'hydrofoil':
-        arms = [s.position[0] for s in sensors.values() if getattr(s, 'kind', '') == 'height']
-        return hydrofoil(params, arms[0] if arms else 0.5 * HYDROFOIL_LENGTH)
-    return {'rov': rov, 'submarine': submarine, 'ship': ship}[kind](params)

@@ -15,9 +15,9 @@ links, so that the URDF's links and the TF frames are equal by construction (no 
 """
 import math
 
-from .. import frames
+from .. import frames, registry
 from ..models.base import ParameterError, rotation_ned_from_body
-from .parts import Link, Visual, flu, robot_parts
+from .parts import Link, Visual, flu
 
 WORLD_FRAME = 'world'
 IDENTITY = (0.0, 0.0, 0.0, 1.0)
@@ -66,7 +66,8 @@ class VesselFrames:
         self.odom, self.odom_ned = prefix + 'odom', prefix + 'odom_ned'
         self.base = prefix + 'base_link'
         self.tf_child = prefix + check_frame('tf_child_frame', tf_child_frame)
-        self.base_visuals, parts, marker = robot_parts(kind, model_params, sensors)
+        self.base_visuals, parts, marker = registry.part(kind, 'description')(
+            model_params, sensors)
         frd = Link('base_link_frd', 'base_link_frd_joint', 'base_link', (0.0, 0.0, 0.0),
                    (math.pi, 0.0, 0.0))
         marker = Visual('box', (marker,) * 3, material='sensor')

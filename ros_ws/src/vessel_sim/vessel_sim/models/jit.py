@@ -118,10 +118,10 @@ def warm():
     from ..simulation import Simulation
     for path in glob.glob(os.path.join(_PACKAGE, '*', '__pycache__', '*.nb[ci]')):
         os.remove(path)          # entries of functions since changed or moved
-    runs = {'rov': ({}, {}), 'submarine': ({}, {}), 'ship': ({'u': 5.0}, {}),
-            'hydrofoil': ({}, {'waves': {'type': 'regular', 'height': 0.5, 'period': 5.0}})}
-    for vessel, (initial, environment) in runs.items():
-        sim = Simulation.from_config(vessel, initial=initial, environment=environment)
+    from ..registry import vessels
+    for vessel, manifest in vessels().items():     # each in its manifest's warm-up conditions
+        sim = Simulation.from_config(vessel, initial=manifest.warm.get('initial'),
+                                     environment=manifest.warm.get('environment'))
         for _ in range(2):
             sim.sample_sensors()
             sim.step()

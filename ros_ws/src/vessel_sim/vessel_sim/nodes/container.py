@@ -14,7 +14,7 @@ from rclpy.node import Node
 from rclpy.time_source import TimeSource
 
 from ..models.base import ParameterError
-from ..runtime.law import law_class
+from ..registry import law_class
 from .common import NodeParams, run_node, spin_until_shutdown
 from .participant import Participant
 

@@ -16,7 +16,6 @@ Inputs are handed over at each tick sorted by (stamp, the order `subscribe` was 
 a `schedule` input (setpoints) is handed over as soon as it is held, whatever its stamp, and the
 law applies it at its stamp (`SetpointSchedule`). Outputs are stamped with the tick time.
 """
-import importlib.metadata
 from dataclasses import dataclass
 
 from builtin_interfaces.msg import Time
@@ -104,22 +103,6 @@ class Law:
 
     def log(self, text):
         self.context.log(0, text)
-
-
-LAW_GROUP = 'vessel_sim.laws'     # entry points: executable name = module:Law class
-
-
-def law_class(package, executable):
-    """The Law behind `ros2 run package executable`, found through the package's entry points
-    of the group `vessel_sim.laws` (one per executable, named as it): scenarios name nodes, the
-    container and the library loop load them (a plugin lookup, as ROS component containers do;
-    no import between packages, and none of rclpy)."""
-    wanted = package.replace('-', '_')
-    for entry in importlib.metadata.entry_points(group=LAW_GROUP, name=executable):
-        if entry.dist is not None and entry.dist.name.replace('-', '_') == wanted:
-            return entry.load()
-    raise ParameterError('executable', f'{package}/{executable}',
-                         'an executable of a lockstep law (e.g. vessel_control/station_keeping)')
 
 
 class SetpointSchedule:

@@ -20,11 +20,12 @@ from rosgraph_msgs.msg import Clock
 
 from ..bag.writer import BagWriter
 from ..param_reader import ParamReader
+from ..registry import law_class
 from ..scenario import namespace, node_name, node_parameters, topic_name, vessel_parameters
 from . import convert
 from .bus import ColumnsSink, MemoryBus
 from .engine import Engine, LawRunner, Laws
-from .law import LawContext, law_class
+from .law import LawContext
 from .messages import Encoded
 from .setpoints import setpoint_messages
 from .vessel import VesselPlant

@@ -25,7 +25,7 @@ from ..commands import CommandRejected
 from ..config import set_dotted
 from ..description.tree import VesselFrames, check_frame
 from ..description.urdf import robot_description
-from ..models import MODELS
+from .. import registry
 from ..models.base import ParameterError
 from ..simulation import Simulation
 from . import convert
@@ -132,7 +132,7 @@ class VesselPlant:
         for ROS, a ParamReader of a dict in the library loop). `environment` and `world_seed`:
         the world's, when the vessel is one in a world (else from the parameters); `shared`: the
         world has several vessels (their frames are prefixed with their names)."""
-        kind = p.choice('vessel', sorted(MODELS), 'rov')
+        kind = p.choice('vessel', registry.names(), 'rov')
         params_file = p.text('params_file', '')
         seed = p.integer('seed', 0, low=0, high=2 ** 31 - 1) if world_seed is None else world_seed
         dt = p.number('dt', 0.0, low=0.0, high=1.0)

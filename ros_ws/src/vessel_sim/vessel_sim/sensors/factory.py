@@ -10,16 +10,9 @@ imu imu/data imu_link; pressure pressure pressure_link; dvl dvl dvl_link; range 
 (altitude altitude altimeter_link, forward range sonar_link, height height height_sensor_link);
 gnss gnss/fix gnss_link; anemometer weather/apparent_wind anemometer_link.
 """
-from .anemometer import Anemometer
-from .dvl import Dvl
-from .gnss import Gnss
-from .imu import Imu
-from .pressure import Pressure
-from .range_sensor import RangeSensor
 from ..models.base import ParameterError
+from ..registry import sensor_types
 from ..units import convert_tree
-
-SENSOR_TYPES = {cls.type: cls for cls in (Imu, Pressure, Dvl, RangeSensor, Gnss, Anemometer)}
 
 
 def make_sensors(config, seed):
@@ -29,12 +22,12 @@ def make_sensors(config, seed):
     config = convert_tree(config or {})
     if not isinstance(config, dict):
         raise ParameterError('sensors', config, 'a mapping of sensor names to entries')
-    sensors = {}
+    sensors, types = {}, sensor_types()
     for name, entry in config.items():
         if not isinstance(entry, dict):
             raise ParameterError(f'sensors.{name}', entry, 'a mapping with a type')
         kind = entry.get('type')
-        if kind not in SENSOR_TYPES:
-            raise ParameterError(f'sensors.{name}.type', kind, 'one of ' + ', '.join(SENSOR_TYPES))
-        sensors[name] = SENSOR_TYPES[kind](str(name), entry, seed)
+        if kind not in types:
+            raise ParameterError(f'sensors.{name}.type', kind, 'one of ' + ', '.join(types))
+        sensors[name] = types[kind](str(name), entry, seed)
     return sensors

@@ -32,6 +32,7 @@ import time
 
 import numpy as np
 
+from .. import registry
 from . import bench_library
 
 ECHO = r'''
@@ -59,13 +60,6 @@ else:
             break
 '''
 
-# vessel: (scenario, its --set overrides, library-mode initial state, control rate [Hz])
-GRAPHS = {
-    'rov': ('rov_station_keeping', ['duration=30'], {'down': 5.0}, 10.0),
-    'submarine': ('submarine_s9_depth_keeping', ['duration=30'], {}, 10.0),
-    'ship': ('ship_heading_30stbd_22kn', ['duration=60'], {'u': 11.3}, 5.0),
-    'hydrofoil': ('hydrofoil_s1_height_step_up', ['duration=10'], {}, 40.0),
-}
 DONE = re.compile(r'done: ([\d.]+) s simulated in ([\d.]+) s wall')
 
 
@@ -152,8 +146,8 @@ def graph_rates(rtt, vessels):
     print('== full graphs, lockstep (scripts/run: plant + controllers + recorder)')
     cores = os.cpu_count()
     for vessel in vessels:
-        name, sets, _, _ = GRAPHS[vessel]
-        sets = sets + ['metrics=null', 'plots=null']
+        ref = registry.vessel(vessel).reference
+        name, sets = ref.scenario, [f'duration={ref.bench:g}', 'metrics=null', 'plots=null']
         with tempfile.TemporaryDirectory() as out:
             cpu0 = _children_cpu()
             sim_s, wall, total = run_scenario(name, sets, out)
@@ -175,8 +169,7 @@ def graph_rates(rtt, vessels):
 
 
 def _default_dt(vessel):
-    from ..models import model_class
-    return model_class(vessel).default_dt
+    return registry.model_class(vessel).default_dt
 
 
 def period_stats(times):
@@ -332,7 +325,7 @@ def main(argv=None):
     ap.add_argument('--quick', action='store_true', help='the ROV only, a shorter fleet run')
     a = ap.parse_args(argv)
     parts = set(a.only.split(','))
-    vessels = ['rov'] if a.quick else list(GRAPHS)
+    vessels = ['rov'] if a.quick else list(registry.names())
     rtt = None
     if parts & {'baseline', 'graphs'}:
         print('== messaging baseline: bare rclpy round trip (2 processes, Clock msg)')
@@ -344,10 +337,10 @@ def main(argv=None):
     if 'models' in parts:
         print('== models, library mode (no ROS)')
         for vessel in vessels:
-            _, _, initial, rate = GRAPHS[vessel]
-            us, rtf, dt = model_costs(vessel, initial, rate)
+            ref = registry.vessel(vessel).reference
+            us, rtf, dt = model_costs(vessel, ref.initial, ref.control_rate)
             print(f'{vessel}: {us:.1f} us per RK4 step (dt {dt:g} s); with sensors and '
-                  f'commands at {rate:g} Hz: real-time factor {rtf:.0f}x')
+                  f'commands at {ref.control_rate:g} Hz: real-time factor {rtf:.0f}x')
     if 'library' in parts:
         bench_library.library_section(vessels)
     if 'graphs' in parts:

@@ -17,13 +17,11 @@ import sys
 import tempfile
 import time
 
+from .. import registry
+
 BASELINE = '8bcadac'        # the commit before the tick engine (issue 17's "now")
-# vessel: (reference scenario, duration [s])
-LOOPS = {'rov': ('rov_station_keeping', 60), 'submarine': ('submarine_s9_depth_keeping', 60),
-         'ship': ('ship_heading_30stbd_22kn', 120),
-         'hydrofoil': ('hydrofoil_s1_height_step_up', 20)}
-MEMORY = ['rov_station_keeping', 'submarine_s9_depth_keeping', 'ship_heading_30stbd_22kn',
-          'hydrofoil_s1_height_step_up', 'ship_spiral_25_12kn', 'ship_spiral_25_8kn']
+LOOP_SPAN = 2.0            # a loop runs its vessel's reference scenario for twice its bench run
+LONGEST = ['ship_spiral_25_12kn', 'ship_spiral_25_8kn']     # beside the reference scenarios
 
 LOOP = r'''
 import json, shutil, sys, tempfile, time
@@ -88,11 +86,12 @@ def library_section(vessels):
           f'written; beside it the same loop at {BASELINE}')
     tree = baseline_tree()
     for vessel in vessels:
-        scenario, duration = LOOPS[vessel]
+        ref = registry.vessel(vessel).reference
+        scenario, duration = ref.scenario, LOOP_SPAN * ref.bench
         now = loop_factor(scenario, duration)
         then = loop_factor(scenario, duration, tree) if tree else None
         ratio = f', {now / then:.1f}x faster' if now and then else ''
-        print(f'{vessel} ({scenario}, {duration} s): {_x(now)} (at {BASELINE}: {_x(then)}'
+        print(f'{vessel} ({scenario}, {duration:g} s): {_x(now)} (at {BASELINE}: {_x(then)}'
               f'{ratio})')
     with tempfile.TemporaryDirectory() as tmp:
         sets = ['--set', 'duration=60', '--set', 'plots=null']
@@ -110,8 +109,9 @@ def library_section(vessels):
 def memory_section():
     print('== memory: peak RSS of scripts/run SCENARIO --library --set plots=null')
     largest = small = None
+    scenarios = [m.reference.scenario for m in registry.vessels().values()] + LONGEST
     with tempfile.TemporaryDirectory() as tmp:
-        for scenario in MEMORY:
+        for scenario in scenarios:
             out = os.path.join(tmp, scenario)
             _, rss = _run([scenario, '--library', '--out', out, '--set', 'plots=null'])
             if rss is None:
@@ -121,13 +121,13 @@ def memory_section():
             print(f'{scenario}: {rss / 2**20:.0f} MB, {messages} messages recorded')
             if largest is None or rss > largest[1]:
                 largest = (scenario, rss, messages)
-            if scenario == MEMORY[0]:
+            if scenario == scenarios[0]:
                 small = (rss, messages)
     if largest and small:
         scenario, rss, messages = largest
         growth = (rss - small[0]) / max(1, messages - small[1])
         print(f'largest: {scenario} {rss / 2**20:.0f} MB; {growth:.0f} bytes per recorded '
-              f'message beyond {MEMORY[0]}')
+              f'message beyond {scenarios[0]}')
 
 
 def _messages(bag):

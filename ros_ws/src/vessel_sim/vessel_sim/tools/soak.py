@@ -14,14 +14,9 @@ import subprocess
 import sys
 import tempfile
 
+from .. import registry
 from ..bag.payloads import differences, payloads
 
-CASES = {
-    'rov': ('rov_station_keeping', 30.0),
-    'submarine': ('submarine_s9_depth_keeping', 60.0),
-    'ship': ('ship_heading_30stbd_22kn', 60.0),
-    'hydrofoil': ('hydrofoil_s1_height_step_up', 10.0),
-}
 
 
 def _burn():
@@ -33,7 +28,8 @@ def main(argv=None):
     ap = argparse.ArgumentParser(prog='scripts/soak_determinism',
                                  description=__doc__.split('\n')[0])
     ap.add_argument('-n', type=int, default=10, help='runs per scenario')
-    ap.add_argument('--only', default=','.join(CASES), help='comma-separated vessels')
+    ap.add_argument('--only', default=','.join(registry.names()),
+                    help='comma-separated vessels')
     ap.add_argument('--out', default=None, help='where the runs go (default: a temp dir)')
     a = ap.parse_args(argv)
     out = a.out or tempfile.mkdtemp(prefix='soak-')
@@ -45,7 +41,8 @@ def main(argv=None):
     bad = 0
     try:
         for vessel in a.only.split(','):
-            scenario, duration = CASES[vessel]
+            ref = registry.vessel(vessel, '--only').reference     # its bench run
+            scenario, duration = ref.scenario, ref.bench
             first = None
             for i in range(a.n):
                 run = os.path.join(out, f'{vessel}-{i}')

@@ -21,7 +21,7 @@ from ..campaign.engine import git_commit, terminal_progress
 from ..models.base import ParameterError
 from . import report, runs as runs_mod
 from .judge import evaluate, settle
-from .statements import VESSELS, load_rows, runs_needed, selected
+from .statements import load_rows, runs_needed, selected, vessels
 
 
 def main(argv=None):
@@ -59,9 +59,10 @@ def main(argv=None):
            'mode': 'library' if a.library else 'graph', 'only': a.only, 'strict': a.strict,
            'runs': [runs[k].record() for k in keys], 'rows': results,
            'counts': report.counts(results),
-           'vessels': {v: report.counts([r for r in results if r['vessel'] == v]) for v in VESSELS},
+           'vessels': {v: report.counts([r for r in results if r['vessel'] == v])
+                       for v in vessels()},
            'plots': {}, 'docs_root': os.path.relpath(root, out)}
-    for vessel in VESSELS:
+    for vessel in doc['vessels']:
         path = report.deviation_plot([r for r in results if r['vessel'] == vessel], vessel,
                                      os.path.join(out, 'plots', f'{vessel}_deviation.png'))
         if path:

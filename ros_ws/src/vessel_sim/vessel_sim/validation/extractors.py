@@ -13,7 +13,7 @@ import numpy as np
 
 from ..config import load_vessel_config
 from ..environment.world import Environment
-from ..models import model_class
+from ..registry import model_class
 from ..units import to_si
 from .sources import natural_frequency, slowest_root, thrust_exponent
 

@@ -9,13 +9,12 @@ import math
 import os
 import shutil
 
-from .statements import CAUSES, VESSELS, is_number
+from .. import registry
+from .statements import CAUSES, is_number
 
 STATUSES = ('pass', 'fail', 'lost', 'error')
 # the causes a verdict can have (a lost row's figure is lost: substitute, or not yet explained)
 VERDICT_CAUSES = {'fail': CAUSES, 'lost': ('substitute', 'open')}
-TITLES = {'rov': 'Inspection ROV', 'submarine': 'Submarine', 'ship': 'Container ship',
-          'hydrofoil': 'Hydrofoil'}
 
 
 def counts(results):
@@ -81,7 +80,7 @@ def deviation_plot(results, vessel, path):
     ax.invert_yaxis()
     ax.set_xlim(-5.2, 5.2)
     ax.set_xlabel('(measured - expected) / tolerance   (clipped at +-5; inside +-1 passes)')
-    ax.set_title(f'{TITLES[vessel]}: measured against expected')
+    ax.set_title(f'{_title(vessel)}: measured against expected')
     fig.tight_layout()
     fig.savefig(path, dpi=90)
     plt.close(fig)
@@ -149,9 +148,13 @@ def count_header():
     return ['vessel', 'rows'] + [v if c is None else f'{v}: {c}' for v, c in count_columns()]
 
 
+def _title(vessel):
+    return registry.vessel(vessel).title
+
+
 def count_rows(doc):
     """[(label, counts)] of the vessels with rows, then all."""
-    return [(TITLES[v], doc['vessels'][v]) for v in VESSELS if doc['vessels'][v]['total']] + \
+    return [(_title(v), c) for v, c in doc['vessels'].items() if c['total']] + \
         [('all', doc['counts'])]
 
 
@@ -165,11 +168,11 @@ def write_markdown(doc, path):
     for label, c in count_rows(doc):
         lines.append(f'| {label} | {c["total"]} | ' + ' | '.join(map(str, count_cells(c))) + ' |')
     lines += ['', INTRO, '']
-    for vessel in VESSELS:
+    for vessel in doc['vessels']:
         rows = [r for r in doc['rows'] if r['vessel'] == vessel]
         if not rows:
             continue
-        lines += [f'## {TITLES[vessel]}', '', verdict_line(doc['vessels'][vessel]) + '.', '']
+        lines += [f'## {_title(vessel)}', '', verdict_line(doc['vessels'][vessel]) + '.', '']
         plot = doc['plots'].get(vessel)
         if plot:
             lines += [f'![{vessel}: measured against expected]({plot})', '']
@@ -222,11 +225,11 @@ def write_html(doc, path):
            + '</p>', _html_counts(doc),
            '<p>' + e(INTRO).replace('`ros_ws/src/vessel_sim/validation/`',
                                     '<code>ros_ws/src/vessel_sim/validation/</code>') + '</p>']
-    for vessel in VESSELS:
+    for vessel in doc['vessels']:
         rows = [r for r in doc['rows'] if r['vessel'] == vessel]
         if not rows:
             continue
-        out.append(f"<h2 id=\"{vessel}\">{e(TITLES[vessel])}</h2>"
+        out.append(f"<h2 id=\"{vessel}\">{e(_title(vessel))}</h2>"
                    f"<p>{e(verdict_line(doc['vessels'][vessel]))}.</p>")
         if doc['plots'].get(vessel):
             out.append(f"<img src=\"{e(doc['plots'][vessel])}\" alt=\"{vessel}: measured "

@@ -14,10 +14,10 @@ import re
 
 import yaml
 
+from .. import registry
 from ..models.base import ParameterError
 from ..units import to_si
 
-VESSELS = ('rov', 'submarine', 'ship', 'hydrofoil')
 ROW_KEYS = {'id', 'statement', 'source', 'scenario', 'set', 'measure', 'expected', 'tolerance',
             'reason', 'lost', 'stand_in', 'cause'}
 CAUSES = ('source-inconsistent', 'substitute', 'model-departure', 'open')
@@ -40,12 +40,17 @@ def data_dir():
     return os.path.join(os.path.dirname(os.path.dirname(here)), 'validation')
 
 
+def vessels():
+    """The vessels with validation rows (their manifests' `statements`), in registry order."""
+    return [name for name, manifest in registry.vessels().items() if manifest.statements]
+
+
 def load_rows(directory=None):
     """Every row of every vessel file, in file order, each with its `vessel`."""
     directory = directory or data_dir()
     rows, seen = [], set()
-    for vessel in VESSELS:
-        path = os.path.join(directory, f'{vessel}.yaml')
+    for vessel in vessels():
+        path = registry.path_of(registry.vessel(vessel).statements, directory)
         with open(path) as f:
             doc = yaml.safe_load(f) or {}
         for i, row in enumerate(doc.get('rows') or []):

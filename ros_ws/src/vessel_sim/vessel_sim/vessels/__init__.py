@@ -1,0 +1,1 @@
+"""The manifests of this package's vessels (vessel_sim/registry.py), one file each."""
