@@ -442,7 +442,7 @@ def make_driver(job, sim):
 
         def ship(s, samples):
             x = s.x
-            rudder, engine = manoeuvre.command(Observation(s.t, x[5], x[11], x[6], x[14]))
+            rudder, engine = manoeuvre.update(s.t, Observation(x[5], x[11], x[6], x[14]))
             return {'rudder': rudder, 'engine_order': engine}
         return ship, f'{kind} manoeuvre'
     if vessel == 'hydrofoil':
@@ -457,8 +457,8 @@ def make_driver(job, sim):
         def foils(s, samples):
             last.update({n: m for n, m in samples if m is not None})
             imu = last['imu']
-            flaps = law.step(last['height'].range, imu.orientation[0], imu.orientation[1],
-                             imu.linear_acceleration, setpoint)
+            flaps = law.update(s.t, last['height'].range, imu.orientation[0],
+                               imu.orientation[1], imu.linear_acceleration, setpoint)
             return dict(zip(FLAPS, (float(f) for f in flaps)))
         return foils, f'foil_height {mode} law'
     sines = excitation(vessel, sim.model.command_fields)

@@ -42,8 +42,8 @@ def run(mode, duration, initial=None, setpoint=(11.5 * FT, 0.0, 0.0), environmen
         tr = model.truth(t, x, cmd, env)
         h_s = sensors['height'].sample(tr, env).range
         imu = sensors['imu'].sample(tr, env)
-        flaps = law.step(h_s, imu.orientation[0], imu.orientation[1], imu.linear_acceleration,
-                         setpoint)
+        flaps = law.update(t, h_s, imu.orientation[0], imu.orientation[1],
+                           imu.linear_acceleration, setpoint)
         for f, v in zip(FLAPS, flaps):
             cmd[f][0] = v
         xd = model.derivatives(t, x, cmd, env)

@@ -13,6 +13,7 @@ from vessel_control.laws.trim import TrimController
 
 FT = 0.3048
 LB = 0.45359237          # kg per lb of water
+CONTROL_DT = 0.1         # [s] the autopilot's and the trim's period
 
 
 def params(overrides=None):
@@ -20,7 +21,7 @@ def params(overrides=None):
 
 
 def simulate(duration, autopilot=None, trim=None, depth_change=0.0, change_time=0.0,
-             overrides=None, initial=None, control_dt=0.1, rudder=None):
+             overrides=None, initial=None, rudder=None):
     """Run the loop; returns a dict of arrays sampled at the control rate (depth change [m] is
     relative to the start depth; `rudder(t)` an optional open-loop rudder order [rad])."""
     p = params(overrides)
@@ -29,21 +30,20 @@ def simulate(duration, autopilot=None, trim=None, depth_change=0.0, change_time=
     x = model.initial_state(dict({'down': 500 * FT}, **(initial or {})))
     cmd = model.default_command()
     z0, t, dt = x[2], 0.0, model.default_dt
-    n = int(round(control_dt / dt))
+    n = int(round(CONTROL_DT / dt))
     rows = []
     for k in range(int(round(duration / dt))):
         if k % n == 0:
             order = z0 + (depth_change if t >= change_time else 0.0)
             if autopilot is not None:
-                ds, db = autopilot.update(control_dt, x[2], x[8], x[4], x[10], x[6], order)
+                ds, db = autopilot.update(t, x[2], x[8], x[4], x[10], x[6], order)
                 cmd['stern_planes'][:] = ds
                 cmd['fairwater_planes'][:] = db
             if rudder is not None:
                 cmd['rudder'][:] = rudder(t)
             lineup, e_w, e_q = 0, 0.0, 0.0
             if trim is not None:
-                d = trim.update(control_dt, t, x[12], x[13], x[8], x[10], x[4], x[6], x[14],
-                                x[11])
+                d = trim.update(t, x[12], x[13], x[8], x[10], x[4], x[6], x[14], x[11])
                 lineup, e_w, e_q = d.lineup, d.heave_velocity_error, d.pitch_rate_error
                 cmd['pump_lineup'][:] = lineup
             rows.append([t, x[2] - z0, x[4], x[12], x[13], lineup, e_w, e_q, *x[15:18], x[3]])
@@ -58,8 +58,8 @@ def simulate(duration, autopilot=None, trim=None, depth_change=0.0, change_time=
 
 
 def lqr(mode='drurey1975', C=10.0, D=3000.0, E=1.0, **kw):
-    return DepthPitchLQR(params(), mode, C, D, E, **kw)
+    return DepthPitchLQR(params(), mode, C, D, E, dt=CONTROL_DT, **kw)
 
 
 def trim_controller(**kw):
-    return TrimController(params(), **kw)
+    return TrimController(params(), **{'dt': CONTROL_DT, **kw})

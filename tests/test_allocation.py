@@ -24,7 +24,7 @@ def random_directions(rng, n):
 def test_feasible_wrenches_are_reproduced_exactly():
     alloc, rng = rov_allocator(), np.random.default_rng(1)
     for tau in random_directions(rng, 300) * rng.uniform(0.0, 30.0, size=(300, 1)):
-        result = alloc.allocate(tau)
+        result = alloc.update(0.0, tau)
         if result.saturated:
             continue
         assert result.scale == 1.0
@@ -32,7 +32,7 @@ def test_feasible_wrenches_are_reproduced_exactly():
         assert T_ROV @ result.thrust == pytest.approx(tau, abs=1e-9)
     # small demands are all inside the attainable set
     small = random_directions(rng, 100) * 5.0
-    assert not any(alloc.allocate(tau).saturated for tau in small)
+    assert not any(alloc.update(0.0, tau).saturated for tau in small)
 
 
 def test_unit_demands_follow_the_seed_distribution_table():
@@ -43,14 +43,14 @@ def test_unit_demands_follow_the_seed_distribution_table():
     for row, expected in cases.items():
         tau = np.zeros(4)
         tau[row] = 10.0
-        assert alloc.allocate(tau).thrust == pytest.approx(expected, abs=1e-9)
+        assert alloc.update(0.0, tau).thrust == pytest.approx(expected, abs=1e-9)
 
 
 def test_thrust_never_exceeds_a_limit_and_direction_is_kept():
     alloc, rng = rov_allocator(), np.random.default_rng(2)
     saturated = 0
     for tau in random_directions(rng, 2000) * rng.uniform(10.0, 2000.0, size=(2000, 1)):
-        result = alloc.allocate(tau)
+        result = alloc.update(0.0, tau)
         assert np.all(result.thrust <= FMAX + 1e-9) and np.all(result.thrust >= FMIN - 1e-9)
         assert result.achieved == pytest.approx(T_ROV @ result.thrust, abs=1e-9)
         if result.saturated:
@@ -70,7 +70,7 @@ def test_per_thruster_clipping_would_have_turned_the_wrench():
     # the allocator keeps it.
     alloc = rov_allocator()
     tau = np.array([150.0, 200.0, 0.0, 60.0])
-    result = alloc.allocate(tau)
+    result = alloc.update(0.0, tau)
     clipped = np.clip(np.linalg.solve(T_ROV, tau), FMIN, FMAX)
     wrench_clipped = T_ROV @ clipped
     direction = tau / np.linalg.norm(tau)
@@ -83,7 +83,7 @@ def test_asymmetric_bounds_are_respected():
     alloc = ThrustAllocator(T_ROV, [-20.0, -30.0, -40.0, -50.0], [60.0, 70.0, 80.0, 90.0])
     rng = np.random.default_rng(3)
     for tau in random_directions(rng, 500) * 300.0:
-        f = alloc.allocate(tau).thrust
+        f = alloc.update(0.0, tau).thrust
         assert np.all(f <= np.array([60.0, 70.0, 80.0, 90.0]) + 1e-9)
         assert np.all(f >= np.array([-20.0, -30.0, -40.0, -50.0]) - 1e-9)
 
@@ -95,7 +95,7 @@ def test_weighted_pseudo_inverse_is_the_minimum_weighted_effort_solution():
     weights = np.array([1.0, 4.0, 1.0, 2.0])
     alloc = ThrustAllocator(T, -50.0, 50.0, weights=weights)
     tau = np.array([10.0, -4.0, 2.0])
-    f = alloc.allocate(tau).thrust
+    f = alloc.update(0.0, tau).thrust
     # independent solution: minimum-norm least squares in the scaled variable g = W^1/2 f
     root = np.sqrt(weights)
     g, *_ = np.linalg.lstsq(T / root, tau, rcond=None)
@@ -106,7 +106,7 @@ def test_weighted_pseudo_inverse_is_the_minimum_weighted_effort_solution():
 @pytest.mark.parametrize('bad', [[np.nan, 0, 0, 0], [0, np.inf, 0, 0], [1.0, 2.0, 3.0]])
 def test_invalid_demand_raises_value_error(bad):
     with pytest.raises(ValueError):
-        rov_allocator().allocate(bad)
+        rov_allocator().update(0.0, bad)
 
 
 def test_invalid_configuration_is_refused():

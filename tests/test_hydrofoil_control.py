@@ -17,13 +17,13 @@ REF = (11.5 * FT, 0.0, 0.0)
 def test_nagara1974_gains_are_the_thesis_gains():
     law = FoilHeightLaw('nagara1974', dt=0.025)
     # 0.5 ft low -> forward flap +2.5 deg (K1 = 5 deg/ft); 1 deg bow up -> aft flap +98/57.3 deg
-    f = law.step(11.0 * FT, 0.0, 1.0 * DEG, LEVEL, REF)
+    f = law.update(0.0, 11.0 * FT, 0.0, 1.0 * DEG, LEVEL, REF)
     assert f[0] == pytest.approx(2.5 * DEG, rel=1e-9)
     assert f[1] == pytest.approx(98.0 * DEG * DEG, rel=1e-9)
     # roll 0.5 deg starboard down, held: lead-lag DC gain 1 -> starboard flap +82 deg/rad
     law = FoilHeightLaw('nagara1974', dt=0.025)
     for _ in range(400):
-        f = law.step(11.5 * FT, 0.5 * DEG, 0.0, LEVEL, REF)
+        f = law.update(0.0, 11.5 * FT, 0.5 * DEG, 0.0, LEVEL, REF)
     assert f[3] == pytest.approx(82.0 * DEG * 0.5 * DEG, rel=1e-6)
     assert f[2] == pytest.approx(-f[3], rel=1e-12)
 
@@ -34,7 +34,7 @@ def test_lead_network_follows_its_continuous_step_response():
     law = FoilHeightLaw('nagara1974', dt=dt)
     e = 0.1 * DEG
     for k in range(1, 61):
-        f = law.step(11.5 * FT, -e, 0.0, LEVEL, REF)
+        f = law.update(0.0, 11.5 * FT, -e, 0.0, LEVEL, REF)
         t = (k - 0.5) * dt     # Tustin with a step between samples: mid-interval
         if k in (10, 30, 60):
             lead = 1.0 + (0.667 / 0.0667 - 1.0) * math.exp(-t / 0.0667)
@@ -43,7 +43,7 @@ def test_lead_network_follows_its_continuous_step_response():
 
 def test_flaps_limited_to_5_deg():
     law = FoilHeightLaw('nagara1974')
-    f = law.step(5.0 * FT, 0.0, -10 * DEG, LEVEL, REF)
+    f = law.update(0.0, 5.0 * FT, 0.0, -10 * DEG, LEVEL, REF)
     assert np.all(np.abs(f) <= 5 * DEG + 1e-15) and f[0] == pytest.approx(5 * DEG)
 
 

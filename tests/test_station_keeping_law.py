@@ -35,7 +35,7 @@ def test_gains_put_all_three_poles_at_minus_a():
 def test_heading_error_is_wrapped_the_short_way_round():
     law = StationKeepingLaw(INERTIA, RATE, LIMIT)
     sp = Setpoint(0.0, 0.0, 5.0, math.radians(1.0))
-    tau = law.wrench(0.0, nav(heading=math.radians(359.0)), sp)
+    tau = law.update(0.0, nav(heading=math.radians(359.0)), sp)
     k1 = gains_for_rate(RATE[3])[0]
     # 2 deg to turn to starboard: positive yaw moment I_r k1 * 2 deg, not a 358 deg turn
     assert tau[3] == pytest.approx(INERTIA[3] * k1 * math.radians(2.0), rel=1e-9)
@@ -45,11 +45,11 @@ def test_position_error_is_resolved_in_body_axes():
     law = StationKeepingLaw(INERTIA, RATE, LIMIT)
     k1 = gains_for_rate(RATE[0])[0]
     # heading east, 1 m north of the setpoint: go south = to starboard (+Y), no surge
-    tau = law.wrench(0.0, nav(north=1.0, heading=math.pi / 2), Setpoint(0.0, 0.0, 5.0, math.pi / 2))
+    tau = law.update(0.0, nav(north=1.0, heading=math.pi / 2), Setpoint(0.0, 0.0, 5.0, math.pi / 2))
     assert tau[0] == pytest.approx(0.0, abs=1e-9)
     assert tau[1] == pytest.approx(INERTIA[1] * k1, rel=1e-9)
     # 0.5 m too shallow: push down (+Z in FRD)
-    tau = law.wrench(0.0, nav(depth=4.5), Setpoint(0.0, 0.0, 5.0, 0.0))
+    tau = law.update(0.0, nav(depth=4.5), Setpoint(0.0, 0.0, 5.0, 0.0))
     assert tau[2] == pytest.approx(INERTIA[2] * k1 * 0.5, rel=1e-9)
 
 
@@ -62,7 +62,7 @@ def test_integral_action_removes_a_constant_disturbance_offset():
     pos, vel, dt = np.zeros(4), np.zeros(4), 0.01
     sp = Setpoint(0.0, 0.0, 0.0, 0.0)
     for k in range(6000):
-        tau = law.wrench(k * dt, nav(pos[0], pos[1], pos[2], pos[3], vel[0:3], vel[3]), sp)
+        tau = law.update(k * dt, nav(pos[0], pos[1], pos[2], pos[3], vel[0:3], vel[3]), sp)
         vel += dt * (tau + disturbance) / m
         pos += dt * vel
     assert np.abs(pos).max() < 1e-3
@@ -73,7 +73,7 @@ def test_integral_contribution_is_bounded():
     law = StationKeepingLaw(INERTIA, RATE, LIMIT)
     sp = Setpoint(0.0, 0.0, 5.0, 0.0)
     for k in range(2000):
-        tau = law.wrench(0.1 * k, nav(north=-10.0, velocity=(0.0, 0.0, 0.0)), sp)
+        tau = law.update(0.1 * k, nav(north=-10.0, velocity=(0.0, 0.0, 0.0)), sp)
     k1 = gains_for_rate(RATE[0])[0]
     assert tau[0] == pytest.approx(INERTIA[0] * k1 * 10.0 + LIMIT[0], rel=0.2)
 
@@ -159,7 +159,7 @@ def closed_loop(seed=7, duration=120.0):
             dr.pressure(t, env.pressure(truth.position[2]) + 50.0 * rng.normal())
             if k % 20 == 0:
                 dr.dvl(t, truth.velocity + 0.003 * rng.normal(size=3))
-            result = alloc.allocate(law.wrench(t, dr.state(t), sp, scale))
+            result = alloc.update(t, law.update(t, dr.state(t), sp, scale))
             scale = result.scale
             cmd = {'thrusters': result.thrust}
             log.append((t, x[0], x[1], x[2], wrap_angle(x[5]), result.saturated))

@@ -87,10 +87,10 @@ def test_error_limiter_clips_depth_and_pitch_errors():
 def test_plane_orders_respect_the_limit_and_reject_non_finite_input():
     law = lqr('full', plane_limit=math.radians(20.0))
     for _ in range(50):
-        ds, db = law.update(0.1, 0.0, 0.0, 0.0, 0.0, U15, 1000.0)
+        ds, db = law.update(0.0, 0.0, 0.0, 0.0, 0.0, U15, 1000.0)
         assert abs(ds) <= math.radians(20.0) + 1e-12 and abs(db) <= math.radians(20.0) + 1e-12
     with pytest.raises(ValueError):
-        law.update(0.1, float('nan'), 0.0, 0.0, 0.0, U15, 0.0)
+        law.update(0.0, float('nan'), 0.0, 0.0, 0.0, U15, 0.0)
 
 
 @pytest.mark.parametrize('kw', [{'mode': 'pid'}, {'C': 0.0}, {'D': -1.0}, {'filter_tau': -1.0},

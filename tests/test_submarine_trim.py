@@ -87,12 +87,12 @@ def test_no_pump_run_or_stop_shorter_than_the_minimum_run_time():
 
 
 def test_minimum_run_time_holds_a_line_up_and_a_stop_on_synthetic_errors():
-    tc = trim_controller(act=True, error_filter_tau=0.0, min_run_time=5.0)
     dt = 0.1
+    tc = trim_controller(act=True, error_filter_tau=0.0, min_run_time=5.0, dt=dt)
 
     def tick(t, e_w):
         tc.state = np.array([e_w * FT, 0.0])
-        return tc.update(dt, t, 0.0, 0.0, 0.0, 0.0, 0.0, U15).lineup
+        return tc.update(t, 0.0, 0.0, 0.0, 0.0, 0.0, U15).lineup
 
     assert tick(0.0, -0.1) == 1                        # heavy: a run starts at once
     assert tick(0.1, 0.0) == 1                         # error back in the dead zone: run goes on
@@ -101,11 +101,11 @@ def test_minimum_run_time_holds_a_line_up_and_a_stop_on_synthetic_errors():
     assert tick(5.5, -0.1) == 0                        # a stop is held as long
     assert tick(9.7, 0.1) == 0
     assert tick(10.0, 0.1) == 2                        # then light: sea to auxiliary
-    no_hold = trim_controller(act=True, error_filter_tau=0.0, min_run_time=0.0)
+    no_hold = trim_controller(act=True, error_filter_tau=0.0, min_run_time=0.0, dt=1e-9)
     no_hold.state = np.array([-0.1 * FT, 0.0])
-    assert no_hold.update(1e-9, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, U15).lineup == 1
+    assert no_hold.update(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, U15).lineup == 1
     no_hold.state = np.zeros(2)
-    assert no_hold.update(1e-9, 0.1, 0.0, 0.0, 0.0, 0.0, 0.0, U15).lineup == 0
+    assert no_hold.update(0.1, 0.0, 0.0, 0.0, 0.0, 0.0, U15).lineup == 0
 
 
 def test_automatic_trim_from_out_of_trim_start_without_reversal():
@@ -145,15 +145,15 @@ def test_disengaged_in_a_turn():
 
 
 def test_dead_zone_logic_and_priority_on_synthetic_errors():
-    tc = trim_controller(act=True, error_filter_tau=0.0, min_run_time=0.0)
+    tc = trim_controller(act=True, error_filter_tau=0.0, min_run_time=0.0, dt=1e-6)
     # heave error beyond the dead zone wins over a pitch-rate error (weight first)
     tc.state = np.array([-0.1 * FT, 0.01])
-    d = tc.update(1e-6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, U15)
+    d = tc.update(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, U15)
     assert d.mode == trimlaw.HEAVY and d.lineup == 1
     tc.state = np.array([0.05 * FT, 0.002])
-    assert tc.update(1e-6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, U15).mode == trimlaw.HEAVY_FORWARD
+    assert tc.update(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, U15).mode == trimlaw.HEAVY_FORWARD
     tc.state = np.array([0.05 * FT, 0.0005])
-    assert tc.update(1e-6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, U15).mode == trimlaw.IN_TRIM
+    assert tc.update(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, U15).mode == trimlaw.IN_TRIM
 
 
 @pytest.mark.parametrize('kw', [{'deadzone_w': -1.0}, {'ordered_weight': float('inf')},

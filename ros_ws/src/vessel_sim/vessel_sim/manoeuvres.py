@@ -1,7 +1,8 @@
 """Standard ship manoeuvres as plain-Python command logic, plus a library-mode runner.
 
-Each manoeuvre turns observations (time, heading, yaw rate, speed) into a rudder order (ROS sign:
-positive turns the bow to starboard, rad) and an engine order, once per control tick. The same
+Each manoeuvre turns observations (heading, yaw rate, speed, engine order) into a rudder order
+(ROS sign: positive turns the bow to starboard, rad) and an engine order, once per control tick:
+`update(t, obs)`, as every law's control maths is called. The same
 classes drive the ROS node (`vessel_sim.nodes.manoeuvre`) and `run()` (model + RK4, no ROS),
 whose output has the layout of a recorded run (topic -> field -> array) so the metrics of
 `vessel_sim.metrics.ship` read both. Definitions follow ITTC 7.5-04-02-01 (turning circle,
@@ -20,7 +21,6 @@ SIDES = {'port': -1.0, 'starboard': 1.0}   # sign of a ROS rudder angle turning 
 
 @dataclass
 class Observation:
-    t: float             # [s]
     heading: float       # [rad], clockwise from north
     yaw_rate: float      # [rad/s]
     speed: float         # surge over ground [m/s]
@@ -49,20 +49,20 @@ class Manoeuvre:
         self.engine = None
         self.heading0 = None
 
-    def command(self, obs):
-        """(rudder [rad, ROS sign], engine order) for this tick."""
+    def update(self, t, obs):
+        """(rudder [rad, ROS sign], engine order) for the tick at time t [s]."""
         if self.engine is None:
             self.engine, self.heading0 = obs.engine_order, obs.heading
-        if obs.t < self.execute_time:
+        if t < self.execute_time:
             self.heading0 = obs.heading   # heading at execute is the reference
             return 0.0, self.engine
-        return self.rudder(obs), self.engine_after(obs)
+        return self.rudder(t, obs), self.engine_after(obs)
 
     def change(self, obs):
         """Heading change since execute, wrapped (for small-angle logic)."""
         return wrap_angle(obs.heading - self.heading0)
 
-    def rudder(self, obs):
+    def rudder(self, t, obs):
         raise NotImplementedError
 
     def engine_after(self, obs):
@@ -74,7 +74,7 @@ class TurningCircle(Manoeuvre):
         super().__init__(execute_time)
         self.order = _side(side) * _angle('rudder_angle', rudder_deg, 0.0, 35.0)
 
-    def rudder(self, obs):
+    def rudder(self, t, obs):
         return self.order
 
 
@@ -89,7 +89,7 @@ class ZigZag(Manoeuvre):
         self.check = _angle('check_angle', check_deg, 0.1, 90.0)
         self.sign = _side(first_side)
 
-    def rudder(self, obs):
+    def rudder(self, t, obs):
         if self.sign * self.change(obs) >= self.check:
             self.sign = -self.sign
         return self.sign * self.amplitude
@@ -180,8 +180,8 @@ class Spiral(Manoeuvre):
         self.steps = [_angle('rudder_steps', d, -35.0, 35.0) for d in rudder_steps_deg]
         self.sequence = StepSequence(len(self.steps), hold, settle_rate, settle_window)
 
-    def rudder(self, obs):
-        return self.steps[self.sequence.update(obs.t, math.degrees(obs.yaw_rate))]
+    def rudder(self, t, obs):
+        return self.steps[self.sequence.update(t, math.degrees(obs.yaw_rate))]
 
 
 class ReverseSpiral(Manoeuvre):
@@ -201,22 +201,22 @@ class ReverseSpiral(Manoeuvre):
         self.integral, self.last_t = 0.0, None
         self.limit = math.radians(35.0)
 
-    def rudder(self, obs):
+    def rudder(self, t, obs):
         error = self.steps[self.sequence.index] - obs.yaw_rate
-        dt = 0.0 if self.last_t is None else obs.t - self.last_t
-        self.last_t = obs.t
+        dt = 0.0 if self.last_t is None else t - self.last_t
+        self.last_t = t
         raw = self.gain * (error + self.integral / self.ti)
         if abs(raw) < self.limit or raw * error < 0.0:    # anti-windup: freeze at the limit
             self.integral += error * dt
         order = max(-self.limit, min(self.limit, self.gain * (error + self.integral / self.ti)))
-        self.sequence.update(obs.t, math.degrees(order))
+        self.sequence.update(t, math.degrees(order))
         return order
 
 
 class CrashStop(Manoeuvre):
     """Full astern at execute, rudder amidships."""
 
-    def rudder(self, obs):
+    def rudder(self, t, obs):
         return 0.0
 
     def engine_after(self, obs):
@@ -245,8 +245,7 @@ def run(model, env, manoeuvre, initial, duration, dt=None, control_rate=10.0,
     for k in range(n_steps + 1):
         t = k * dt
         if k % every == 0:
-            obs = Observation(t, x[5], x[11], x[6], x[14])
-            rudder, engine = manoeuvre.command(obs)
+            rudder, engine = manoeuvre.update(t, Observation(x[5], x[11], x[6], x[14]))
             cmd = {'rudder': np.array([rudder]), 'engine_order': np.array([engine])}
         act = model.actuator_state(x, cmd)
         rows[k] = (t, x[0], x[1], x[5], x[6], x[7], x[11], act['surfaces']['rudder'],

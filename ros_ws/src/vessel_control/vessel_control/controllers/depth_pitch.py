@@ -5,7 +5,8 @@
 Setpoint: `setpoint/depth_pitch` (vessel_msgs/DepthPitchSetpoint) from its stamp on; before the
 first one it holds the depth of its first tick at zero pitch. A finite setpoint speed is ordered on
 `cmd/propulsion` (SPEED mode) at every tick. Output: `cmd/control_surfaces` (stern and fairwater
-planes from the law; the rudder from `rudder_orders`, since this node owns the message).
+planes from the law; the rudder from `rudder_orders`, since this node owns the message), from the
+first tick at which the IMU, the pressure sensor and the speed log have been heard.
 Parameters:
   mode            drurey1975 | full (vessel_control/laws/lqr_depth_pitch.py) | overshoot (the
                   NSRDC vertical overshoot of scenario S1, laws/vertical_overshoot.py)
@@ -20,9 +21,8 @@ import math
 import yaml
 from vessel_msgs.msg import ControlSurfaces, DepthPitchSetpoint, PropulsionCommand
 
-from vessel_sim.config import load_vessel_config
 from vessel_sim.models.base import ParameterError
-from vessel_sim.runtime.law import Law, stamp
+from vessel_sim.runtime.law import Law
 
 from ..laws.lqr_depth_pitch import DepthPitchLQR
 from ..laws.vertical_overshoot import VARIANTS, VerticalOvershoot
@@ -59,7 +59,7 @@ class DepthPitch(Law):
     def __init__(self, params, context):
         super().__init__(params, context)
         p = params
-        vessel = p.choice('vessel', ['submarine'], 'submarine')
+        model = self.vessel_config('submarine')['model']
         self.mode = p.choice('mode', ['drurey1975', 'full', 'overshoot'], 'drurey1975')
         C = p.number('C', 10.0, low=0.0, low_open=True)
         D = p.number('D', 3000.0, low=0.0)
@@ -74,11 +74,11 @@ class DepthPitch(Law):
         angle = p.number('overshoot_plane_angle', math.radians(20.0))
         check = p.number('overshoot_check_pitch', math.radians(5.0))
         variant = p.choice('overshoot_variant', list(VARIANTS), 'overshoot')
-        model = load_vessel_config(vessel)['model']
         if self.mode == 'overshoot':
             self.law = VerticalOvershoot(angle, check, variant)
         else:
-            self.law = DepthPitchLQR(model, self.mode, C, D, E, limiter=limiter,
+            self.law = DepthPitchLQR(model, self.mode, C, D, E, dt=1.0 / self.rate,
+                                     limiter=limiter,
                                      filter_tau=None if filter_tau < 0 else filter_tau,
                                      plane_limit=plane_limit, zq_term=zq_term or None,
                                      integral=integral)
@@ -87,7 +87,7 @@ class DepthPitch(Law):
         self.publish('cmd/control_surfaces', ControlSurfaces)
         self.publish('cmd/propulsion', PropulsionCommand)
         self.hold_depth = None
-        self.planes = (0.0, 0.0)
+        self.planes = (0.0, 0.0)        # held when the autopilot's input is invalid
 
     def rudder(self, t):
         order = 0.0
@@ -100,28 +100,25 @@ class DepthPitch(Law):
         t = t_ns * 1e-9
         sp = self.setpoints.current(t_ns)
         s = self.sensors
-        if s.ready:
-            if self.hold_depth is None:
-                self.hold_depth = s.depth
-            depth_order = sp.depth if sp is not None else self.hold_depth
-            pitch_order = sp.pitch if sp is not None else 0.0
-            roll, pitch, _ = s.euler
-            try:
-                if self.mode == 'overshoot':
-                    self.planes = (self.law.update(t, pitch), 0.0)
-                else:
-                    self.planes = self.law.update(1.0 / self.rate, s.depth, s.heave_velocity(),
-                                                  pitch, float(s.rates[1]), s.surge,
-                                                  depth_order, pitch_order)
-            except ValueError as e:
-                self.report('autopilot input', f'{e}; plane orders held')
+        if self.hold_depth is None:
+            self.hold_depth = s.depth
+        depth_order = sp.depth if sp is not None else self.hold_depth
+        pitch_order = sp.pitch if sp is not None else 0.0
+        roll, pitch, _ = s.euler
+        try:
+            if self.mode == 'overshoot':
+                self.planes = (self.law.update(t, pitch), 0.0)
+            else:
+                self.planes = self.law.update(t, s.depth, s.heave_velocity(), pitch,
+                                              float(s.rates[1]), s.surge, depth_order,
+                                              pitch_order)
+        except ValueError as e:
+            self.report('autopilot input', f'{e}; plane orders held')
         cs = ControlSurfaces()
-        cs.header.stamp = stamp(t_ns)
         cs.stern_planes, cs.fairwater_planes = self.planes
         cs.rudder = self.rudder(t)
         out = [('cmd/control_surfaces', cs)]
         if sp is not None and math.isfinite(sp.speed):
-            pc = PropulsionCommand(mode=PropulsionCommand.SPEED, speed=sp.speed)
-            pc.header.stamp = stamp(t_ns)
-            out.append(('cmd/propulsion', pc))
+            out.append(('cmd/propulsion', PropulsionCommand(mode=PropulsionCommand.SPEED,
+                                                            speed=sp.speed)))
         return out

@@ -7,19 +7,19 @@ Inputs: `height` (sensor_msgs/Range, height of the sensor above the local water 
 `imu/data` (sensor_msgs/Imu: vertical gyro orientation, rate gyros, accelerometers; ENU/FLU,
 converted to the marine frame here). Setpoint: vessel_msgs/HeightPitchRollSetpoint taking effect
 at its stamp; before the first one the thesis's reference (11.5 ft, level) is flown. Output:
-`cmd/foils` (vessel_msgs/FoilFlaps, rad, positive = more lift), stamped with the tick time.
+`cmd/foils` (vessel_msgs/FoilFlaps, rad, positive = more lift), from the first tick at which a
+valid height and a valid orientation have been heard; an invalid one later holds the last valid.
 Law and modes: vessel_control/laws/foil_height.py (nagara1974, platform, forward_only, aft_only);
 the platform gains are parameters too (laws/foil_height.py PLATFORM_DEFAULTS), and `height` [m]
 is the reference flown before the first setpoint.
 """
 import math
 
-from sensor_msgs.msg import Imu, Range
+from sensor_msgs.msg import Range
 from vessel_msgs.msg import FoilFlaps, HeightPitchRollSetpoint
 
 from vessel_sim import frames
-from vessel_sim.config import load_vessel_config
-from vessel_sim.runtime.law import Law, stamp
+from vessel_sim.runtime.law import Law
 
 from ..laws.foil_height import MODES, PLATFORM_DEFAULTS, FoilHeightLaw
 
@@ -44,39 +44,33 @@ class FoilHeight(Law):
         gains = {k: p.number(k, float(v)) for k, v in PLATFORM_DEFAULTS.items()}
         self.default_height = p.number('height', 11.5 * 0.3048, low=0.0, high=20.0,
                                        low_open=True)
-        cfg = load_vessel_config('hydrofoil')
+        cfg = self.vessel_config('hydrofoil')
         self.law = FoilHeightLaw(mode, dt=1.0 / self.rate, flap_limit=cfg['model']['flap_limit'],
                                  sensor_arm=float(cfg['sensors']['height']['position'][0]),
                                  gravity=cfg['environment']['gravity'], **gains)
         self.height = None
-        self.imu = None
+        self.accel = None
         self.setpoints = self.schedule('setpoint/height_pitch_roll', HeightPitchRollSetpoint,
                                        _valid_setpoint)
         self.subscribe('height', Range, self._on_height)
-        self.subscribe('imu/data', Imu, self._on_imu)
+        self.orientation = self.subscribe_imu('imu/data', self._on_imu)
         self.publish('cmd/foils', FoilFlaps)
 
     def _on_height(self, msg):
-        if math.isfinite(msg.range):
-            self.height = msg.range
-            self.diag.clear('height invalid')
-        else:    # spray, out of range: keep the last valid height
-            self.report('height invalid', f'range {msg.range}: last valid height held')
+        if not math.isfinite(msg.range):    # spray, out of range: keep the last valid height
+            return self.reject('height invalid', f'range {msg.range}: last valid height held')
+        self.height = msg.range
+        self.diag.clear('height invalid')
 
     def _on_imu(self, msg):
-        o = msg.orientation
-        roll, pitch, _ = frames.marine_from_enu_quaternion([o.x, o.y, o.z, o.w])
         a = msg.linear_acceleration
-        self.imu = (roll, pitch, frames.flu_to_frd([a.x, a.y, a.z]))
+        self.accel = frames.flu_to_frd([a.x, a.y, a.z])
 
     def compute(self, t_ns):
-        if self.height is None or self.imu is None:
-            return []       # no sensor data yet
         sp = self.setpoints.current(t_ns)
         ref = (sp.height, sp.pitch, sp.roll) if sp is not None else (self.default_height, 0.0, 0.0)
-        roll, pitch, accel = self.imu
-        flaps = self.law.step(self.height, roll, pitch, accel, ref)
+        roll, pitch, _ = self.orientation.euler
+        flaps = self.law.update(t_ns * 1e-9, self.height, roll, pitch, self.accel, ref)
         msg = FoilFlaps()
-        msg.header.stamp = stamp(t_ns)
         msg.forward, msg.aft_mid, msg.aft_port, msg.aft_starboard = (float(f) for f in flaps)
         return [('cmd/foils', msg)]

@@ -7,7 +7,8 @@ Inputs: `imu/data` (sensor_msgs/Imu, ENU/FLU: heading from the orientation, rate
 the z rate, converted to the marine frame here), `dvl` (geometry_msgs/TwistWithCovarianceStamped,
 speed through the water for the speed-scaled gains). Setpoint: vessel_msgs/HeadingSetpoint,
 taking effect at its stamp; before the first one the heading at the first tick is held.
-Output: `cmd/control_surfaces` (rudder, ROS sign: positive turns the bow to starboard).
+Output: `cmd/control_surfaces` (rudder, ROS sign: positive turns the bow to starboard), from the
+first tick at which the gyro compass (a valid orientation) and the Doppler log have been heard.
 Parameters: k_prime, t_prime (nondimensional Nomoto pair, `scripts/identify`), length [m],
 natural_frequency_prime, max_turn_rate_prime, rudder_max, rudder_rate (defaults from the ship's
 parameter file). Law: vessel_control/laws/heading.py.
@@ -15,12 +16,10 @@ parameter file). Law: vessel_control/laws/heading.py.
 import math
 
 from geometry_msgs.msg import TwistWithCovarianceStamped
-from sensor_msgs.msg import Imu
 from vessel_msgs.msg import ControlSurfaces, HeadingSetpoint
 
 from vessel_sim import frames
-from vessel_sim.config import load_vessel_config
-from vessel_sim.runtime.law import Law, stamp
+from vessel_sim.runtime.law import REJECTED, Law
 
 from ..laws.heading import HeadingAutopilot
 
@@ -42,7 +41,7 @@ class Heading(Law):
     def __init__(self, params, context):
         super().__init__(params, context)
         p = params
-        model = load_vessel_config('ship')['model']
+        model = self.vessel_config('ship')['model']
         self.law = HeadingAutopilot(
             k_prime=p.number('k_prime', K_PRIME, low=0.0, low_open=True),
             t_prime=p.number('t_prime', T_PRIME, low=0.0, low_open=True),
@@ -55,37 +54,28 @@ class Heading(Law):
                                 high=1.0, low_open=True),
             rudder_rate=p.number('rudder_rate', float(model['rudder_rate_max']), low=0.0,
                                  high=1.0, low_open=True))
-        self.heading = self.yaw_rate = self.speed = None
+        self.yaw_rate = self.speed = None
         self.hold = None
         self.setpoints = self.schedule('setpoint/heading', HeadingSetpoint, _valid_setpoint)
-        self.subscribe('imu/data', Imu, self._on_imu)
+        self.orientation = self.subscribe_imu('imu/data', self._on_imu)
         self.subscribe('dvl', TwistWithCovarianceStamped, self._on_dvl)
         self.publish('cmd/control_surfaces', ControlSurfaces)
 
     def _on_imu(self, msg):
-        o = msg.orientation
-        if msg.orientation_covariance[0] < 0.0:
-            self.report('heading invalid', 'gyro compass reading unavailable')
-            return
-        _, _, self.heading = frames.marine_from_enu_quaternion([o.x, o.y, o.z, o.w])
         w = msg.angular_velocity
         self.yaw_rate = float(frames.flu_to_frd([w.x, w.y, w.z])[2])
 
     def _on_dvl(self, msg):
         v = msg.twist.twist.linear
-        if math.isfinite(v.x):
-            self.speed = float(v.x)
+        if not math.isfinite(v.x):
+            return REJECTED
+        self.speed = float(v.x)
 
     def compute(self, t_ns):
-        if self.heading is None or self.speed is None:
-            return []       # no sensor data yet
+        heading = self.orientation.euler[2]
         sp = self.setpoints.current(t_ns)
         if sp is None and self.hold is None:
-            self.hold = self.heading
+            self.hold = heading
         target, rate = (sp.heading, sp.max_turn_rate) if sp is not None else (self.hold, 0.0)
-        rudder = self.law.update(t_ns * 1e-9, self.heading, self.yaw_rate, self.speed, target,
-                                 rate)
-        msg = ControlSurfaces()
-        msg.header.stamp = stamp(t_ns)
-        msg.rudder = float(rudder)
-        return [('cmd/control_surfaces', msg)]
+        rudder = self.law.update(t_ns * 1e-9, heading, self.yaw_rate, self.speed, target, rate)
+        return [('cmd/control_surfaces', ControlSurfaces(rudder=float(rudder)))]

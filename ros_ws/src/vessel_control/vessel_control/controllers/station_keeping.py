@@ -6,7 +6,10 @@ Navigation as the seed's vehicle does it: DVL bottom-track dead reckoning for th
 position, depth from the pressure sensor, heading from the compass blended with the yaw-rate
 gyro (vessel_control/laws/station_keeping.py). Setpoint: geometry_msgs/PoseStamped in `odom`
 (ENU, z up: z = -depth), taking effect at its stamp; before the first one the vehicle holds the
-position and heading it had at its first tick. Output: `cmd/wrench` (WrenchStamped, body FLU).
+position and heading it had at its first tick. Output: `cmd/wrench` (WrenchStamped, body FLU),
+from the first tick at which the IMU (with a valid orientation), the DVL and the pressure sensor
+have been heard. An IMU sample whose orientation is invalid (a compass tilted beyond its range)
+gives no heading: the dead reckoning carries the heading on with the yaw-rate gyro.
 The allocator's saturation is predicted with the same allocation law and thruster geometry
 (params file), so anti-windup needs no message from another participant.
 Parameters: vessel (rov), design_rate [1/s per axis: surge, sway, heave, yaw], integral_limit
@@ -19,13 +22,13 @@ import math
 import numpy as np
 from geometry_msgs.msg import PoseStamped, TwistWithCovarianceStamped, WrenchStamped
 from nav_msgs.msg import Odometry
-from sensor_msgs.msg import FluidPressure, Imu
+from sensor_msgs.msg import FluidPressure
 
 from vessel_sim import frames
-from vessel_sim.config import load_vessel_config
 from vessel_sim.models.base import ParameterError
 from vessel_sim.models.thruster_geometry import from_params
-from vessel_sim.runtime.law import Law, stamp, stamp_ns
+from vessel_sim.runtime.law import Law, stamp_ns
+from vessel_sim.runtime.orientation import quaternion_problem
 
 from ..laws.allocation import ThrustAllocator
 from ..laws.station_keeping import DeadReckoning, Setpoint, StationKeepingLaw
@@ -33,12 +36,10 @@ from ..laws.station_keeping import DeadReckoning, Setpoint, StationKeepingLaw
 
 def _finite_pose(msg):
     p, q = msg.pose.position, msg.pose.orientation
-    values = [p.x, p.y, p.z, q.x, q.y, q.z, q.w]
-    if not all(math.isfinite(v) for v in values):
-        return f'non-finite pose {values}'
-    if abs(math.sqrt(q.x ** 2 + q.y ** 2 + q.z ** 2 + q.w ** 2) - 1.0) > 1e-3:
-        return 'orientation is not a unit quaternion'
-    return None
+    if not all(math.isfinite(v) for v in (p.x, p.y, p.z)):
+        return f'non-finite position {[p.x, p.y, p.z]}'
+    problem = quaternion_problem(q.x, q.y, q.z, q.w)
+    return f'orientation: {problem}' if problem else None
 
 
 class StationKeeping(Law):
@@ -46,7 +47,7 @@ class StationKeeping(Law):
 
     def __init__(self, params, context):
         super().__init__(params, context)
-        vessel = params.choice('vessel', ['rov'], 'rov')
+        model = self.vessel_config('rov')['model']
         rates = params.vector('design_rate', 4, [0.5, 0.5, 0.5, 0.8])
         limits = params.vector('integral_limit', 4, [80.0, 80.0, 40.0, 20.0])
         crossover = params.number('heading_crossover', 0.2, low=0.0, low_open=True)
@@ -54,7 +55,6 @@ class StationKeeping(Law):
         # an operator enters; a vehicle of a world that does not start at the origin needs it
         launch = params.vector('launch_point', 2, [0.0, 0.0])
         self.use_truth = params.flag('use_ground_truth', False)
-        model = load_vessel_config(vessel)['model']
         inertia = [model[k] for k in ('inertia_surge', 'inertia_sway', 'inertia_heave',
                                       'inertia_yaw')]
         try:
@@ -67,7 +67,7 @@ class StationKeeping(Law):
         self.hold = None
         self.truth = None
         self.setpoints = self.schedule('setpoint/pose', PoseStamped, _finite_pose)
-        self.subscribe('imu/data', Imu, self._on_imu)
+        self.orientation = self.subscribe_imu('imu/data', self._on_imu)
         self.subscribe('dvl', TwistWithCovarianceStamped, self._on_dvl)
         self.subscribe('pressure', FluidPressure, self._on_pressure)
         if self.use_truth:
@@ -79,12 +79,8 @@ class StationKeeping(Law):
         t = stamp_ns(msg.header.stamp) * 1e-9
         w = frames.flu_to_frd([msg.angular_velocity.x, msg.angular_velocity.y,
                                msg.angular_velocity.z])
-        if msg.orientation_covariance[0] < 0.0:   # compass/inclinometer invalid at this sample
-            self.nav.imu(t, self.nav.roll, self.nav.pitch, None, w)
-            return
-        o = msg.orientation
-        roll, pitch, heading = frames.marine_from_enu_quaternion([o.x, o.y, o.z, o.w])
-        self.nav.imu(t, roll, pitch, heading, w)
+        roll, pitch, heading = self.orientation.euler
+        self.nav.imu(t, roll, pitch, heading if self.orientation.fresh else None, w)
 
     def _on_dvl(self, msg):
         v = msg.twist.twist.linear
@@ -99,7 +95,7 @@ class StationKeeping(Law):
     # -- control ------------------------------------------------------------------------------
     def _estimate(self, t):
         nav = self.nav.state(t)
-        if self.use_truth and self.truth is not None:
+        if self.use_truth:
             p, o = self.truth.pose.pose.position, self.truth.pose.pose.orientation
             roll, pitch, heading = frames.marine_from_enu_quaternion([o.x, o.y, o.z, o.w])
             nav.north, nav.east, nav.depth, nav.heading = p.y, p.x, -p.z, heading
@@ -108,9 +104,6 @@ class StationKeeping(Law):
     def compute(self, t_ns):
         t = t_ns * 1e-9
         nav = self._estimate(t)
-        if self.nav.heading is None:
-            # no heading yet (no valid compass sample): command nothing
-            return [self._wrench(t_ns, (0.0, 0.0, 0.0, 0.0))]
         sp_msg = self.setpoints.current(t_ns)
         if sp_msg is not None:
             p, q = sp_msg.pose.position, sp_msg.pose.orientation
@@ -120,15 +113,10 @@ class StationKeeping(Law):
             if self.hold is None:
                 self.hold = Setpoint(nav.north, nav.east, nav.depth, nav.heading)
             sp = self.hold
-        X, Y, Z, N = self.law.wrench(t, nav, sp, self.scale)
-        self.scale = self.allocator.allocate(np.array([X, Y, Z, N])).scale
-        return [self._wrench(t_ns, (X, Y, Z, N))]
-
-    def _wrench(self, t_ns, wrench_frd):
-        X, Y, Z, N = wrench_frd
+        X, Y, Z, N = self.law.update(t, nav, sp, self.scale)
+        self.scale = self.allocator.update(t, np.array([X, Y, Z, N])).scale
         msg = WrenchStamped()
-        msg.header.stamp = stamp(t_ns)
         msg.header.frame_id = self.frame('base_link')
         msg.wrench.force.x, msg.wrench.force.y, msg.wrench.force.z = X, -Y, -Z
         msg.wrench.torque.z = -N
-        return ('cmd/wrench', msg)
+        return [('cmd/wrench', msg)]

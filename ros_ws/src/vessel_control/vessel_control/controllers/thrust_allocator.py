@@ -6,7 +6,7 @@ Weighted pseudo-inverse with direction-preserving scaling under saturation
 (vessel_control/laws/allocation.py); the thruster geometry and limits come from the vessel's
 parameter file, the same numbers the plant uses. At each tick it allocates the newest wrench
 received since the last one (none: nothing to publish) and publishes the thrusts and the achieved
-wrench on `cmd/wrench_achieved`, stamped with the tick. Roll and pitch torques are not
+wrench on `cmd/wrench_achieved`. Roll and pitch torques are not
 controllable by this layout: a non-zero demand is ignored and reported.
 Parameters: vessel (rov), params_file, weights [4 positive numbers], rate [Hz].
 """
@@ -15,10 +15,9 @@ import math
 from geometry_msgs.msg import WrenchStamped
 from vessel_msgs.msg import ThrusterCommand
 
-from vessel_sim.config import load_vessel_config
 from vessel_sim.models.base import ParameterError
 from vessel_sim.models.thruster_geometry import from_params
-from vessel_sim.runtime.law import Law, stamp
+from vessel_sim.runtime.law import Law
 
 from ..laws.allocation import ThrustAllocator as Allocation
 
@@ -33,13 +32,8 @@ class ThrustAllocator(Law):
 
     def __init__(self, params, context):
         super().__init__(params, context)
-        vessel = params.choice('vessel', ['rov'], 'rov')
-        params_file = params.text('params_file', '')
+        cfg = self.vessel_config('rov')
         weights = params.vector('weights', None, [1.0, 1.0, 1.0, 1.0])
-        try:
-            cfg = load_vessel_config(vessel, params_file or None)
-        except (ValueError, FileNotFoundError) as e:
-            raise ParameterError('params_file', params_file, f'a readable file ({e})') from None
         try:
             self.allocator = Allocation(*from_params(cfg['model']), weights=list(weights))
         except ValueError as e:
@@ -53,9 +47,8 @@ class ThrustAllocator(Law):
         w = msg.wrench
         values = [w.force.x, w.force.y, w.force.z, w.torque.x, w.torque.y, w.torque.z]
         if not all(math.isfinite(v) for v in values):
-            self.report('rejected cmd/wrench', f'non-finite wrench {values}; thrusters keep the '
-                        'last command')
-            return
+            return self.reject('rejected cmd/wrench', f'non-finite wrench {values}; thrusters '
+                               'keep the last command')
         if w.torque.x != 0.0 or w.torque.y != 0.0:
             self.report('roll/pitch torque ignored', 'the thruster layout controls surge, '
                         'sway, heave and yaw only')
@@ -65,12 +58,11 @@ class ThrustAllocator(Law):
         if self.wrench is None:
             return []
         msg, self.wrench = self.wrench, None
-        result = self.allocator.allocate(wrench_flu_to_frd(msg.wrench))
+        result = self.allocator.update(t_ns * 1e-9, wrench_flu_to_frd(msg.wrench))
         if result.saturated:
             self.report('saturated', f'demand scaled by {result.scale:.3f} to stay within the '
                         'thrust limits')
         out = ThrusterCommand()
-        out.header.stamp = stamp(t_ns)
         out.header.frame_id = self.frame('base_link')
         out.thrust = [float(f) for f in result.thrust]
         achieved = WrenchStamped()

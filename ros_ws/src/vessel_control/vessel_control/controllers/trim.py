@@ -7,7 +7,8 @@ plane and rudder angles (plane-angle indicators). Outputs at every tick: `trim/s
 (vessel_msgs/TrimStatus: mode, errors, advised line-up, ordered weight) and, only with the
 operator's consent (`act`), `cmd/ballast` (vessel_msgs/BallastCommand: the line-up, PUMP_OFF in
 trim). Advising, it leaves the pump to the operator (the thesis's passive override), so manual
-pump orders on cmd/ballast are not overridden.
+pump orders on cmd/ballast are not overridden. Nothing is published before the IMU, the pressure
+sensor, the speed log and the plane angles have been heard.
 Parameters: act (operator consent; false = advise only), deadzone_w [m/s], deadzone_q [rad/s],
 ordered_weight [kg, heavy +], deadzone_w_ordered [m/s], hydrostatic, zq_term, turn_rudder [rad],
 turn_yaw_rate [rad/s], reengage_delay [s], error_filter_tau [s], min_run_time [s],
@@ -17,8 +18,7 @@ import math
 
 from vessel_msgs.msg import ActuatorState, BallastCommand, TrimStatus
 
-from vessel_sim.config import load_vessel_config
-from vessel_sim.runtime.law import Law, stamp
+from vessel_sim.runtime.law import REJECTED, Law
 
 from ..laws.trim import LINEUP_FOR_MODE, MODE_NAMES, TrimController
 from .submarine_sensors import SubmarineSensors
@@ -32,11 +32,10 @@ class Trim(Law):
     def __init__(self, params, context):
         super().__init__(params, context)
         p = params
-        vessel = p.choice('vessel', ['submarine'], 'submarine')
-        model = load_vessel_config(vessel)['model']
+        model = self.vessel_config('submarine')['model']
         self.pump_rate = p.number('pump_rate_fraction', 1.0, low=0.0, high=1.0, low_open=True)
         self.law = TrimController(
-            model,
+            model, dt=1.0 / self.rate,
             deadzone_w=p.number('deadzone_w', 0.08 * FT, low=0.0),
             deadzone_q=p.number('deadzone_q', 0.0008, low=0.0),
             ordered_weight=p.number('ordered_weight', 0.0),
@@ -59,26 +58,24 @@ class Trim(Law):
 
     def _on_actuators(self, msg):
         s = msg.surfaces
-        if all(math.isfinite(v) for v in (s.stern_planes, s.fairwater_planes, s.rudder)):
-            self.surfaces = (s.stern_planes, s.fairwater_planes, s.rudder)
+        if not all(math.isfinite(v) for v in (s.stern_planes, s.fairwater_planes, s.rudder)):
+            return REJECTED
+        self.surfaces = (s.stern_planes, s.fairwater_planes, s.rudder)
 
     def compute(self, t_ns):
         t = t_ns * 1e-9
         s = self.sensors
         decision = None
-        if s.ready and self.surfaces is not None:
-            stern, fairwater, rudder = self.surfaces
-            try:
-                decision = self.law.update(1.0 / self.rate, t, stern, fairwater,
-                                           s.heave_velocity(), float(s.rates[1]), s.euler[1],
-                                           s.surge, rudder, float(s.rates[2]))
-            except ValueError as e:
-                self.report('trim input', f'{e}; pump off')
+        stern, fairwater, rudder = self.surfaces
+        try:
+            decision = self.law.update(t, stern, fairwater, s.heave_velocity(),
+                                       float(s.rates[1]), s.euler[1], s.surge, rudder,
+                                       float(s.rates[2]))
+        except ValueError as e:
+            self.report('trim input', f'{e}; pump off')
         cmd = BallastCommand(lineup=decision.lineup if decision else 0,
                              rate_fraction=self.pump_rate)
-        cmd.header.stamp = stamp(t_ns)
         status = TrimStatus(acting=self.law.act)
-        status.header.stamp = stamp(t_ns)
         status.ordered_weight = self.law.ordered_weight
         if decision is not None:
             status.mode = decision.mode

@@ -40,7 +40,8 @@ class ThrustAllocator:
         w_inv = np.diag(1.0 / w)
         self.pseudo_inverse = w_inv @ T.T @ np.linalg.inv(T @ w_inv @ T.T)
 
-    def allocate(self, demand):
+    def update(self, t, demand):
+        """The Allocation of a generalised force demand at time t [s] (the same at any t)."""
         tau = np.asarray(demand, dtype=float)
         if tau.shape != (self.T.shape[0],) or not np.all(np.isfinite(tau)):
             raise ValueError(f'wrench demand must be {self.T.shape[0]} finite numbers, '

@@ -91,10 +91,10 @@ class FoilHeightLaw:
         self._h = height          # height filter state (CG above calm water), set on 1st sample
         self._climb = 0.0
 
-    def step(self, height_sensor, roll, pitch, specific_force, setpoint):
-        """One control period. `setpoint` = (height [m], pitch [rad], roll [rad]);
-        `specific_force` body FRD [m/s^2] (accelerometers). Returns the four flap angles (rad):
-        forward, aft_mid, aft_port, aft_starboard."""
+    def update(self, t, height_sensor, roll, pitch, specific_force, setpoint):
+        """One control period (`dt`), at time t [s]. `setpoint` = (height [m], pitch [rad],
+        roll [rad]); `specific_force` body FRD [m/s^2] (accelerometers). Returns the four flap
+        angles (rad): forward, aft_mid, aft_port, aft_starboard."""
         h_ref, theta_ref, phi_ref = setpoint
         roll_err = phi_ref - roll
         lead = self._lead[0] * roll_err + self._lead[1] * self._lead_in \

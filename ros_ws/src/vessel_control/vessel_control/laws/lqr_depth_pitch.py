@@ -40,7 +40,7 @@ def _positive(name, value, allow_zero=False):
 
 
 class DepthPitchLQR:
-    def __init__(self, params, mode='drurey1975', C=10.0, D=3000.0, E=1.0, limiter=True,
+    def __init__(self, params, mode='drurey1975', C=10.0, D=3000.0, E=1.0, dt=0.1, limiter=True,
                  depth_error_limit=2.0 * FT, pitch_error_limit=math.radians(10.0),
                  filter_tau=None, plane_limit=math.radians(25.0), zq_term=None,
                  integral=True, integral_depth_weight=1.0e-3, integral_pitch_weight=1.0,
@@ -49,6 +49,7 @@ class DepthPitchLQR:
             raise ParameterError('mode', mode, 'one of ' + ', '.join(MODES))
         self.params = params
         self.mode = mode
+        self.dt = _positive('dt', dt)     # [s] the control period (filter, integrals)
         self.C = _positive('C', C)
         self.D = _positive('D', D, allow_zero=True)
         self.E = _positive('E', E, allow_zero=True)
@@ -116,10 +117,12 @@ class DepthPitchLQR:
             eth = float(np.clip(eth, -self.pitch_error_limit, self.pitch_error_limit))
         return ez, eth
 
-    def update(self, dt, depth, w, pitch, q, speed, depth_order, pitch_order=0.0):
-        """Plane orders (stern, fairwater) [rad], ControlSurfaces sign convention, after the
-        low-pass filter and the position limit. `w` is body heave velocity (or depth rate)."""
-        values = (dt, depth, w, pitch, q, speed, depth_order, pitch_order)
+    def update(self, t, depth, w, pitch, q, speed, depth_order, pitch_order=0.0):
+        """Plane orders (stern, fairwater) [rad] at time t [s], one control period after the
+        last, ControlSurfaces sign convention, after the low-pass filter and the position limit.
+        `w` is body heave velocity (or depth rate)."""
+        dt = self.dt
+        values = (t, depth, w, pitch, q, speed, depth_order, pitch_order)
         if not all(math.isfinite(v) for v in values):
             raise ValueError('non-finite autopilot input')
         ez, eth = self.errors(depth, pitch, depth_order, pitch_order)

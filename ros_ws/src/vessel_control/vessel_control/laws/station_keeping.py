@@ -83,7 +83,7 @@ class StationKeepingLaw:
         return np.array([nav.north - sp.north, nav.east - sp.east, nav.depth - sp.depth,
                          wrap_angle(nav.heading - sp.heading)])
 
-    def wrench(self, t, nav, sp, saturated_scale=1.0):
+    def update(self, t, nav, sp, saturated_scale=1.0):
         """Body FRD [X, Y, Z, N] demand at time t. `saturated_scale` is the allocator's last
         scale (< 1 when the previous demand was beyond the thrusters' reach)."""
         e1 = self.errors(nav, sp)

@@ -66,12 +66,16 @@ def _nonneg(name, value):
 
 
 class TrimController:
-    def __init__(self, params, deadzone_w=0.08 * FT, deadzone_q=0.0008, ordered_weight=0.0,
-                 deadzone_w_ordered=0.02 * FT, act=False, hydrostatic=True,
+    def __init__(self, params, dt=0.1, deadzone_w=0.08 * FT, deadzone_q=0.0008,
+                 ordered_weight=0.0, deadzone_w_ordered=0.02 * FT, act=False, hydrostatic=True,
                  zq_term='corrected', turn_rudder=math.radians(2.0),
                  turn_yaw_rate=math.radians(0.2), reengage_delay=20.0, min_speed=0.5,
                  error_filter_tau=5.0, min_run_time=20.0):
         self.params = params
+        if isinstance(dt, bool) or not isinstance(dt, (int, float)) or not math.isfinite(dt) \
+                or dt <= 0.0:
+            raise ParameterError('dt', dt, '> 0 s')
+        self.dt = float(dt)         # [s] the control period (reference model, error filter)
         self.deadzone_w = _nonneg('deadzone_w', deadzone_w)
         self.deadzone_q = _nonneg('deadzone_q', deadzone_q)
         self.deadzone_w_ordered = _nonneg('deadzone_w_ordered', deadzone_w_ordered)
@@ -115,8 +119,11 @@ class TrimController:
             return LIGHT_FORWARD
         return IN_TRIM
 
-    def update(self, dt, t, stern, fairwater, w, q, pitch, speed, rudder=0.0, yaw_rate=0.0):
-        values = (dt, t, stern, fairwater, w, q, pitch, speed, rudder, yaw_rate)
+    def update(self, t, stern, fairwater, w, q, pitch, speed, rudder=0.0, yaw_rate=0.0):
+        """The TrimDecision at time t [s], one control period after the last, from the actual
+        plane angles and the measured heave velocity, pitch rate, pitch and speed."""
+        dt = self.dt
+        values = (t, stern, fairwater, w, q, pitch, speed, rudder, yaw_rate)
         if not all(math.isfinite(v) for v in values):
             raise ValueError('non-finite trim controller input')
         if self.state is None:

@@ -9,14 +9,14 @@ them (docs/lockstep.md), so the commands apply at their recorded stamps, as in t
 
 class CommandFeed:
     def __init__(self, commands, period_ns):
-        """commands: topic -> [(stamp_ns, serialized data)]; period_ns: the tick period."""
+        """commands: topic -> [(stamp_ns, command)]; period_ns: the tick period."""
         self.period_ns = int(period_ns)
         self.queues = {t: sorted(items, key=lambda c: c[0]) for t, items in commands.items()}
         self.next = {t: 0 for t in self.queues}
 
     def on_tick(self, t_ns):
-        """[(topic, data)] to publish at tick t_ns: every command stamped before the next tick
-        not sent yet, in stamp order."""
+        """[(topic, command)] to publish at tick t_ns: every command stamped before the next
+        tick not sent yet, in stamp order."""
         out = []
         for topic, queue in self.queues.items():
             i = self.next[topic]

@@ -121,10 +121,10 @@ class Participant(Node):
         self._publish(t, [(topic, msg) for _, topic, msg in held])
 
     def _publish(self, t, messages):
-        """Compute tick t and publish its outputs (a message, or a serialized one as bytes)."""
+        """Compute tick t and publish its outputs."""
         inputs = [(self._port_topic[topic], msg) for topic, msg in messages]
         for topic, msg in self.law.tick(t, inputs):
-            data = msg if isinstance(msg, bytes) else serialize(msg)
+            data = serialize(msg)
             pub = self.pubs[topic]
             pub.publish(data)
             bisect.insort(self._published[pub.topic_name], cdr_stamp_ns(data))

@@ -1,28 +1,55 @@
 """The one interface of every computing participant of a lockstep world (controllers, the
-manoeuvre driver): a `Law` declares its inputs and outputs (topic and message type) and has one
-tick method, the messages of the tick in, the commands out. No rclpy: the same class runs in a
-ROS node (vessel_sim/nodes/participant.py, one thin shell for all) and in the library loop.
+manoeuvre driver, the command replayer): a `Law` declares its inputs and outputs (topic and
+message type) and has one tick method, the messages of the tick in, the commands out. No rclpy:
+the same class runs in a ROS node (vessel_sim/nodes/participant.py, one thin shell for all) and
+in the library loop (runtime/engine.py LawRunner).
 
     class Echo(Law):
         node_name = 'echo'
         def __init__(self, params, context):
             super().__init__(params, context)
-            self.subscribe('in', Imu, self.on_imu)
-            self.publish('out', Imu)
-        def on_imu(self, msg): self.last = msg
+            self.subscribe('in', Range, self.on_range)
+            self.publish('out', Range)
+        def on_range(self, msg):
+            if not math.isfinite(msg.range):
+                return self.reject('range invalid', f'range {msg.range}')
+            self.last = msg
         def compute(self, t_ns): return [('out', self.last)]
 
-Inputs are handed over at each tick sorted by (stamp, the order `subscribe` was called, arrival);
-a `schedule` input (setpoints) is handed over as soon as it is held, whatever its stamp, and the
-law applies it at its stamp (`SetpointSchedule`). Outputs are stamped with the tick time.
+The conventions every law follows, kept here rather than in each law:
+- Inputs are handed over at each tick sorted by (stamp, the order `subscribe` was called,
+  arrival); a `schedule` input (setpoints) is handed over as soon as it is held, whatever its
+  stamp, and the law applies it at its stamp (`SetpointSchedule`).
+- A handler returns REJECTED (`reject` reports why) for a message it does not use; the law keeps
+  its last valid value. Until every input that is not a schedule has had a message accepted, the
+  law is not computed and publishes nothing.
+- An IMU's orientation is read by `subscribe_imu`: an invalid one is reported and the last valid
+  one held (runtime/orientation.py).
+- `vessel_config` binds the law to its vessel (parameters `vessel`, `params_file`).
+- Outputs are message objects; each one left unstamped (header stamp zero) is stamped with the
+  tick time, one that carries a stamp (a replayed command) keeps it. The control maths a law calls
+  is `update(t, ...)` with t the tick time [s] (vessel_control/laws/).
 """
 from dataclasses import dataclass
 
+import yaml
 from builtin_interfaces.msg import Time
+from sensor_msgs.msg import Imu
 
+from .. import registry
+from ..config import load_vessel_config
 from ..models.base import ParameterError
 
 from .diagnostics import WARN, Diagnostics
+from .orientation import Orientation
+
+
+class _Rejected:
+    def __repr__(self):
+        return 'REJECTED'
+
+
+REJECTED = _Rejected()      # what an input handler returns for a message it does not use
 
 
 @dataclass(frozen=True)
@@ -66,12 +93,42 @@ class Law:
         self.diag = Diagnostics(context.name, self.node_name, context.publish_diagnostics,
                                 context.log)
         self.inputs, self.outputs, self._handlers = [], [], {}
+        self._unheard = set()       # inputs (not schedules) that have had no message accepted
         self.t_ns = 0
 
     # -- declaration -----------------------------------------------------------------------------
+    def vessel_config(self, default):
+        """The loaded parameter file (config.load_vessel_config) of the vessel this law controls:
+        parameter `vessel`, a registered vessel (default `default`), and `params_file` (default
+        the vessel's own), as the plant reads them."""
+        vessel = self.params.choice('vessel', registry.names(), default)
+        params_file = self.params.text('params_file', '')
+        try:
+            return load_vessel_config(vessel, params_file or None)
+        except ParameterError:
+            raise
+        except (ValueError, OSError, yaml.YAMLError) as e:
+            raise ParameterError('params_file', params_file or vessel,
+                                 f'a readable file ({" ".join(str(e).split())})') from None
+
     def subscribe(self, topic, msg_type, handler, schedule=False):
+        """`handler(msg)` at each message of `topic`; it returns REJECTED for one it does not
+        use. A `schedule` input (setpoints) does not hold the law back before its first."""
         self.inputs.append(Port(topic, msg_type, schedule))
         self._handlers[topic] = handler
+        if not schedule:
+            self._unheard.add(topic)
+
+    def subscribe_imu(self, topic, handler):
+        """An IMU input (sensor_msgs/Imu) whose orientation is read first: returns its
+        Orientation (`euler` the last valid one, `fresh`); `handler(msg)` is called once a valid
+        orientation is held (before, the message is rejected)."""
+        orientation = Orientation(self, topic)
+
+        def on_imu(msg):
+            return REJECTED if orientation.read(msg) is None else handler(msg)
+        self.subscribe(topic, Imu, on_imu)
+        return orientation
 
     def publish(self, topic, msg_type):
         self.outputs.append(Port(topic, msg_type))
@@ -84,14 +141,24 @@ class Law:
 
     # -- running ---------------------------------------------------------------------------------
     def tick(self, t_ns, messages):
-        """Hand the tick's messages [(topic, msg)] to their handlers, then compute; returns the
-        outputs [(topic, msg)] stamped t_ns."""
+        """Hand the tick's messages [(topic, msg)] to their handlers, then compute once every
+        input has been heard; returns the outputs [(topic, msg)], those left unstamped stamped
+        t_ns."""
         self.t_ns = t_ns
         for topic, msg in messages:
-            self._handlers[topic](msg)
-        return self.compute(t_ns)
+            if self._handlers[topic](msg) is not REJECTED:
+                self._unheard.discard(topic)
+        if self._unheard:
+            return []
+        outputs = self.compute(t_ns)
+        for _, msg in outputs:
+            header = getattr(msg, 'header', None)
+            if header is not None and header.stamp.sec == 0 and header.stamp.nanosec == 0:
+                header.stamp = stamp(t_ns)
+        return outputs
 
     def compute(self, t_ns):
+        """The outputs [(topic, message)] of tick t_ns."""
         raise NotImplementedError
 
     def frame(self, name):
@@ -100,6 +167,11 @@ class Law:
 
     def report(self, condition, message, level=WARN):
         self.diag.report(condition, message, level, self.t_ns)
+
+    def reject(self, condition, message, level=WARN):
+        """Report why an input message is not used; returns REJECTED (a handler's answer)."""
+        self.report(condition, message, level)
+        return REJECTED
 
     def log(self, text):
         self.context.log(0, text)

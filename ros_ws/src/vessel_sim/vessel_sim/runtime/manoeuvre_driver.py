@@ -10,13 +10,14 @@ rudder_steps [deg, ROS sign] (spiral), rate_steps [deg/s] (reverse spiral), hold
 (reverse spiral); 0 = fixed hold] and settle_window [s] (manoeuvres.StepSequence), rate [Hz].
 Inputs: `state` (vessel_msgs/VesselState, the trial's measured track: ground truth) and
 `actuators` (the engine order in use, held through the manoeuvre except for the crash stop).
-Outputs: `cmd/control_surfaces` (rudder) and `cmd/propulsion` (ENGINE_ORDER), stamped with the
-tick. Logic: vessel_sim/manoeuvres.py; measures: vessel_sim/metrics/ship.py.
+Outputs: `cmd/control_surfaces` (rudder) and `cmd/propulsion` (ENGINE_ORDER), from the first
+tick at which both inputs have been heard. Logic: vessel_sim/manoeuvres.py; measures:
+vessel_sim/metrics/ship.py.
 """
 from vessel_msgs.msg import ActuatorState, ControlSurfaces, PropulsionCommand, VesselState
 
 from ..manoeuvres import Observation, make_manoeuvre
-from .law import Law, stamp
+from .law import Law
 
 KINDS = ('turning', 'zigzag', 'spiral', 'reverse_spiral', 'crash_stop')
 SPIRAL_STEPS = [25.0, 15.0, 10.0, 5.0, 2.0, 0.0, -2.0, -5.0, -10.0, -15.0, -25.0,
@@ -60,13 +61,9 @@ class ManoeuvreDriver(Law):
         self.engine = msg.engine_order
 
     def compute(self, t_ns):
-        if self.state is None or self.engine is None:
-            return []       # nothing measured yet
         s = self.state
-        obs = Observation(t_ns * 1e-9, s.heading, s.yaw_rate, s.surge, self.engine)
-        rudder, engine = self.manoeuvre.command(obs)
-        surfaces = ControlSurfaces(rudder=float(rudder))
-        surfaces.header.stamp = stamp(t_ns)
-        prop = PropulsionCommand(mode=PropulsionCommand.ENGINE_ORDER, engine_order=float(engine))
-        prop.header.stamp = stamp(t_ns)
-        return [('cmd/control_surfaces', surfaces), ('cmd/propulsion', prop)]
+        rudder, engine = self.manoeuvre.update(
+            t_ns * 1e-9, Observation(s.heading, s.yaw_rate, s.surge, self.engine))
+        return [('cmd/control_surfaces', ControlSurfaces(rudder=float(rudder))),
+                ('cmd/propulsion', PropulsionCommand(mode=PropulsionCommand.ENGINE_ORDER,
+                                                     engine_order=float(engine)))]

@@ -44,8 +44,10 @@ class Encoded:
         self.encoder, self.values, self._data = enc, values, None
 
     @classmethod
-    def of(cls, msg):
-        enc = encoder(type(msg))
+    def of(cls, msg, msg_class=None):
+        """A message object's values; `msg_class` for another object with its fields (a message
+        decoded by rosbags, bag/series.py Decoder)."""
+        enc = encoder(msg_class or type(msg))
         return cls(enc, enc.values(msg))
 
     @property
