@@ -13,6 +13,11 @@ for pkg in ('vessel_sim', 'vessel_control'):
     path = os.path.join(ROOT, 'ros_ws', 'src', pkg)
     if path not in sys.path:
         sys.path.insert(0, path)
+# The test boat, a vessel outside the packages (tests/plugins/test_boat): registered by its
+# dist-info on the path, for this process and every process a test starts.
+PLUGINS = os.path.join(ROOT, 'tests', 'plugins')
+sys.path.append(PLUGINS)
+os.environ['PYTHONPATH'] = os.pathsep.join(filter(None, [os.environ.get('PYTHONPATH'), PLUGINS]))
 
 # Topic-level tests: discovery never leaves this host.
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')

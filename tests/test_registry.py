@@ -123,3 +123,14 @@ def test_listing_the_vessels_imports_no_model():
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
                          check=True).stdout
     assert out.strip() == "['vessel_sim.models.base']"
+
+
+def test_the_readme_lists_every_file_the_test_boat_brings():
+    with open(os.path.join(ROOT, 'README.md')) as f:
+        text = f.read()
+    section = text.split('\n## Adding a vessel\n', 1)[1].split('\n## ', 1)[0]
+    listed = set(re.findall(r'^\| `([^`]+)` \|', section, re.M))
+    files = subprocess.run(['git', 'ls-files', 'tests/plugins'], cwd=ROOT, capture_output=True,
+                           text=True, check=True).stdout.split()
+    assert listed == {os.path.relpath(f, 'tests/plugins') for f in files}
+    assert 'test_boat' in registry.names()      # registered by that dist-info
