@@ -59,40 +59,72 @@ model:
   # 0.3 m/s cross current then heels the vehicle by about 3 deg.
   drag_centre_height: "0.05 m"
 
-  # Thruster layout (docs/rov.md#layout-and-configuration-matrix; signs in
-  # vessel_sim/models/thruster_geometry.py). [CHOICE]
+  # Thrusters, one entry each (docs/rov.md#layout-and-configuration-matrix): body FRD position
+  # [m] and unit direction of a positive thrust, thrust limits, and the shaft model's constants
+  # (vessel_sim/models/thrusters.py builds the configuration matrix from them).
+  # The slides' distribution table fixes the layout: F1/F2 horizontal, ahead, on lateral arms
+  # L3 (port) and L4 (starboard); F3/F4 in the transverse plane, inclined by e below the
+  # horizontal, pushing to port/starboard and down. [CHOICE]
   # (docs/rov.md#choices-where-the-source-is-lost): L3 = L4 = 0.30 m, e = 45 deg. Note: the
   # seed's voltage table has heave/surge = 0.866 (would mean e = 60 deg) and yaw/surge = 0.185 m
   # (L3 + L4 = 0.37 m), but sway/surge = 0.25 contradicts e = 60 deg (cos 60 = 0.5), so the
-  # table does not fix the geometry and the choice is kept.
-  arm_port: "0.30 m"                  # L3, F1 thrust line to port of the centre line
-  arm_starboard: "0.30 m"             # L4, F2 thrust line to starboard
-  inclination: "45 deg"               # e, F3/F4 axes from the horizontal, transverse plane
-  # [CHOICE] (docs/rov.md#thrust-and-limits): about 100 N ahead from the 1 hp rating; astern
-  # 70 % (reverse_thrust_ratio).
-  # Momentum theory with D = 0.15 m needs 166 W ideal shaft power for 100 N; with a figure of
-  # merit ~0.5 and drive losses that is consistent with a 1 hp (746 W) motor.
-  thrust_forward_max: "100 N"
-  thrust_reverse_max: "70 N"
-  # [CHOICE] below 1 N the drive does not turn the propeller (the seed's smallest measured thrust
-  # is 0.78 N per thruster at 0.7 V).
-  thrust_dead_band: "1.0 N"
-  # Momentum-theory thrust T = 2 rho A (k1 u + k2 D W)(k1 u + k2 D W - u) [RECON in the seed]:
-  propeller_diameter: "0.15 m"        # [CHOICE]
-  induced_velocity_coefficient: 0.08  # k2 [CHOICE]: 100 N at 138 rad/s (1320 rpm) at bollard
-  advance_coefficient: 0.3            # k1 [CHOICE]: thrust falls to zero at J = u/(n D) ~ 1.26
-  reverse_thrust_ratio: 0.7           # [CHOICE] astern / ahead thrust at equal shaft speed
-  # Motor W' = k_v V - k_q W|W| (docs/rov.md#shaft-dynamics-and-speed-loop). [CHOICE] k_v/k_q
-  # puts the steady thrust at 3.0 V at 34.4 N per thruster (seed's table: 68.67 N surge from two
-  # thrusters). The seed's equation makes steady thrust proportional to V, while its table rises
-  # like V^2.5, so the low-voltage rows are not reproduced (1.0 V: 11.5 N per thruster against
-  # 1.96 N).
-  motor_kv: 33.0                      # rad/s^2 per V
-  motor_kq: 0.015                     # 1/rad: open-loop time constant 1/(2 k_q W) = 0.24 s at 100 N
-  # Local speed loop (thrust demand -> voltage): small-signal time constant
-  # 1/(k_w + 2 k_q |W|) = 0.33 s near zero, 0.14 s at full thrust [CHOICE].
-  speed_loop_gain: 3.0                # 1/s
-  drive_voltage_max: 10.0             # V [CHOICE]: 100 N needs 8.7 V steady
+  # table does not fix the geometry and the choice is kept. F3/F4 sit on their axes one arm
+  # (0.30 m) from the roll axis, a "V" under the frame [CHOICE]: their axes pass through the
+  # roll axis and all four act at the CG's height and x, so the set loads surge, sway, heave and
+  # yaw only, the four degrees of freedom the seed models.
+  # Limits [CHOICE] (docs/rov.md#thrust-and-limits): about 100 N ahead from the 1 hp rating;
+  # astern 70 % (reverse_thrust_ratio). Momentum theory with D = 0.15 m needs 166 W ideal shaft
+  # power for 100 N; with a figure of merit ~0.5 and drive losses that is consistent with a 1 hp
+  # (746 W) motor.
+  thrusters:
+    - name: F1_port_horizontal
+      position: [0.0, -0.30, 0.0]       # L3 to port of the centre line
+      direction: [1.0, 0.0, 0.0]        # ahead
+      thrust_min: "-70 N"
+      thrust_max: "100 N"
+      # Shaft model (docs/rov.md#shaft-dynamics-and-speed-loop, #thrust-and-limits), the same
+      # for the four thrusters:
+      dynamics: &shaft
+        # [CHOICE] below 1 N the drive does not turn the propeller (the seed's smallest measured
+        # thrust is 0.78 N per thruster at 0.7 V).
+        dead_band: "1.0 N"
+        # Momentum-theory thrust T = 2 rho A (k1 u + k2 D W)(k1 u + k2 D W - u) [RECON in the
+        # seed]:
+        propeller_diameter: "0.15 m"          # [CHOICE]
+        induced_velocity_coefficient: 0.08    # k2 [CHOICE]: 100 N at 138 rad/s (1320 rpm) at
+        #                                       bollard pull
+        advance_coefficient: 0.3              # k1 [CHOICE]: thrust zero at J = u/(n D) ~ 1.26
+        reverse_thrust_ratio: 0.7             # [CHOICE] astern / ahead thrust at equal speed
+        # Motor W' = k_v V - k_q W|W|. [CHOICE] k_v/k_q puts the steady thrust at 3.0 V at 34.4 N
+        # per thruster (seed's table: 68.67 N surge from two thrusters). The seed's equation
+        # makes steady thrust proportional to V, while its table rises like V^2.5, so the
+        # low-voltage rows are not reproduced (1.0 V: 11.5 N per thruster against 1.96 N).
+        motor_kv: 33.0            # rad/s^2 per V
+        motor_kq: 0.015           # 1/rad: open-loop time constant 1/(2 k_q W) = 0.24 s at 100 N
+        # Local speed loop (thrust demand -> voltage): small-signal time constant
+        # 1/(k_w + 2 k_q |W|) = 0.33 s near zero, 0.14 s at full thrust [CHOICE].
+        speed_loop_gain: 3.0      # 1/s
+        drive_voltage_max: 10.0   # V [CHOICE]: 100 N needs 8.7 V steady
+    - name: F2_starboard_horizontal
+      position: [0.0, 0.30, 0.0]        # L4 to starboard
+      direction: [1.0, 0.0, 0.0]        # ahead
+      thrust_min: "-70 N"
+      thrust_max: "100 N"
+      dynamics: *shaft
+    - name: F3_port_inclined
+      # (0, -cos e, sin e): to port and down; 0.30 m out along it (0.30 cos e, 0.30 sin e)
+      position: [0.0, -0.21213203435596426, 0.21213203435596423]
+      direction: [0.0, -0.7071067811865476, 0.7071067811865475]
+      thrust_min: "-70 N"
+      thrust_max: "100 N"
+      dynamics: *shaft
+    - name: F4_starboard_inclined
+      # (0, cos e, sin e): to starboard and down
+      position: [0.0, 0.21213203435596426, 0.21213203435596423]
+      direction: [0.0, 0.7071067811865476, 0.7071067811865475]
+      thrust_min: "-70 N"
+      thrust_max: "100 N"
+      dynamics: *shaft
 
   # Tether (docs/rov.md#tether): a straight cable of tether_length from its surface end (at the
   # surface, tether_surface_north/east in the world's NED frame) towards the vehicle; the normal

@@ -24,7 +24,7 @@ from sensor_msgs.msg import FluidPressure, Imu
 from vessel_sim import frames
 from vessel_sim.config import load_vessel_config
 from vessel_sim.models.base import ParameterError
-from vessel_sim.models.thruster_geometry import from_params
+from vessel_sim.models.thrusters import ThrusterSet
 from vessel_sim.runtime.law import Law, stamp, stamp_ns
 
 from ..laws.allocation import ThrustAllocator
@@ -61,7 +61,9 @@ class StationKeeping(Law):
             self.law = StationKeepingLaw(inertia, list(rates), list(limits))
         except ValueError as e:
             raise ParameterError('design_rate/integral_limit', [list(rates), list(limits)], str(e))
-        self.allocator = ThrustAllocator(*from_params(model))
+        thrusters = ThrusterSet(model['thrusters'], 'model.thrusters')
+        self.allocator = ThrustAllocator(thrusters.configuration, thrusters.thrust_min,
+                                         thrusters.thrust_max)
         self.nav = DeadReckoning(heading_crossover=crossover, north=launch[1], east=launch[0])
         self.scale = 1.0
         self.hold = None

@@ -13,7 +13,7 @@ flaps positive trailing edge down about -y (docs/frames-and-units.md#control-sur
 import dataclasses
 import math
 
-from ..models.thruster_geometry import THRUSTER_NAMES, thruster_axes
+from ..models.thrusters import ThrusterSet
 from ..units import to_si
 
 RUDDER_AXIS = (0.0, 0.0, 1.0)       # FLU z up: trailing edge (at -x) swings to -y, starboard
@@ -72,15 +72,14 @@ ROV_DUCT = 0.2                 # [m] thruster duct length [choice, visual only]
 
 def rov(p, sensors):
     links = []
-    d = float(p['propeller_diameter'])                       # params: 0.15 m (momentum theory)
-    # thrusters (docs/rov.md#layout-and-configuration-matrix): F1/F2 on their lateral arms, F3/F4
-    # on their inclined axes through the roll axis, one arm away from it [choice: the "V" under
-    # the frame]; each link's x axis is the thruster's positive thrust direction
-    arms = (float(p['arm_port']), float(p['arm_starboard']))
-    axes = [flu(a) for a in thruster_axes(float(p['inclination']))]
-    origins = [(0.0, arms[0], 0.0), (0.0, -arms[1], 0.0),
-               tuple(arms[0] * c for c in axes[2]), tuple(arms[1] * c for c in axes[3])]
-    for name, origin, axis in zip(THRUSTER_NAMES, origins, axes):
+    # thrusters at their positions in the params' thruster set
+    # (docs/rov.md#layout-and-configuration-matrix); each link's x axis is the thruster's positive
+    # thrust direction; ducts of each propeller's diameter (params: 0.15 m, momentum theory)
+    thrusters = ThrusterSet(p['thrusters'])
+    for name, position, direction, dynamics in zip(thrusters.names, thrusters.positions,
+                                                   thrusters.axes, thrusters.dynamics):
+        d = float(dynamics['propeller_diameter'])
+        origin, axis = flu(position), flu(direction)
         rpy = (0.0, -math.asin(axis[2]), math.atan2(axis[1], axis[0]))
         duct = Visual('cylinder', (0.5 * d, ROV_DUCT), rpy=(0.0, 0.5 * math.pi, 0.0),
                       material='thruster')

@@ -10,6 +10,7 @@ import math
 import numpy as np
 
 from ..config import load_vessel_config
+from ..models.thrusters import ThrusterSet
 
 
 def setpoint_from_scenario(scenario):
@@ -59,9 +60,10 @@ def station_keeping(series, scenario, settle_time=30.0):
         thrusts = np.array([act[k] for k in sorted(act) if k.startswith('thruster_thrust.')])
         flags = np.array([act[k] for k in sorted(act) if k.startswith('thruster_saturated.')])
         overrides = {f'model.{k}': v for k, v in (scenario.get('model') or {}).items()}
-        model = load_vessel_config('rov', overrides=overrides)['model']
-        at_limit = (thrusts >= 0.99 * model['thrust_forward_max']) | \
-            (thrusts <= -0.99 * model['thrust_reverse_max'])
+        thrusters = ThrusterSet(load_vessel_config('rov', overrides=overrides)['model']
+                                ['thrusters'])
+        at_limit = (thrusts >= 0.99 * thrusters.thrust_max[:, None]) | \
+            (thrusts <= 0.99 * thrusters.thrust_min[:, None])
         flagged = np.any(flags > 0.5, axis=0) if flags.size else False
         saturated = np.any(at_limit, axis=0) | flagged
         out.update({

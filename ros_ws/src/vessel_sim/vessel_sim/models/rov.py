@@ -24,9 +24,11 @@ drag acts at a centre of pressure `drag_centre_height` above the CG, so the curr
 vehicle's motion tilt it slightly (something for the inclinometer to measure). Weight and
 buoyancy also give the usual tilt-dependent force components (Fossen's g(eta)).
 
-Thrusters (docs/rov.md#thrusters), state = shaft speed Omega_j [rad/s]:
-- the demand on `cmd/thrusters` is thrust [N]; a dead band zeroes |demand| < `thrust_dead_band`,
-  the demand is limited to [-thrust_reverse_max, thrust_forward_max] (flagged as saturated);
+Thrusters (docs/rov.md#thrusters): the `thrusters` list of the parameter file
+(models/thrusters.py), four of them, whose thrust pushes surge, sway, heave and yaw only; each
+with its limits and its shaft model's constants (`dynamics`). State = shaft speed Omega_j [rad/s]:
+- the demand on `cmd/thrusters` is thrust [N]; a dead band zeroes |demand| < `dead_band`,
+  the demand is limited to [thrust_min, thrust_max] (flagged as saturated);
 - a local speed loop turns it into a drive voltage: Omega_d = sign(T) sqrt(|T| / K_T) (bollard
   inversion), V = clip((k_q Omega_d|Omega_d| + k_w (Omega_d - Omega)) / k_v, +-V_max);
 - the seed's motor: Omega' = k_v V - k_q Omega|Omega|;
@@ -55,10 +57,11 @@ from collections import namedtuple
 import numpy as np
 
 from ..environment.world import current_ned_at
+from ..param_reader import ParamReader
 from .base import GRAVITY, CommandField, ParameterError, VesselModel, rotation_ned_from_body
 from .jit import njit
 from .products import dot3, kinematics, mat3t_vec, mat4_vec
-from .thruster_geometry import THRUSTER_NAMES, configuration_matrix, thruster_axes
+from .thrusters import ThrusterSet
 
 # Drag keys: (axis, name of the positive-velocity direction, name of the negative one)
 _DRAG_AXES = (('surge', 'forward', 'backward'), ('sway', 'starboard', 'port'),
@@ -67,7 +70,8 @@ _DRAG_AXES = (('surge', 'forward', 'backward'), ('sway', 'starboard', 'port'),
 # The parameters as the compiled equations take them (SI). drag: (b+, c+, b-, c-) for surge,
 # sway, heave, yaw; damping: (b, c) roll then pitch; righting = B BG; inertia: surge, sway,
 # heave, roll, pitch, yaw; disturbance n_i: surge, sway, heave, yaw; configuration: T (4x4,
-# thruster_geometry); advance: u_a = advance @ (u_r, v_r, w_r, r).
+# the thruster set's rows X, Y, Z, N); advance: u_a = advance @ (u_r, v_r, w_r, r); the thrusters'
+# constants kt_per_rho ... drive_voltage_max: one per thruster.
 RovParams = namedtuple('RovParams', (
     'drag damping net_buoyancy righting drag_centre_height inertia disturbance configuration '
     'advance kt_per_rho ka_per_rho reverse_thrust_ratio dead_band thrust_min thrust_max '
@@ -80,6 +84,9 @@ RovParams = namedtuple('RovParams', (
 _TETHER_NODES, _TETHER_WEIGHTS = np.polynomial.legendre.leggauss(8)
 _TETHER_NODES, _TETHER_WEIGHTS = 0.5 * (_TETHER_NODES + 1.0), 0.5 * _TETHER_WEIGHTS
 _STILL = (0.0, 0.0, 1.0, 0.0, 1.0, 0.0)     # Environment.current_terms of still water
+# RovParams fields of one value per thruster (the RovModel attributes of the same names)
+_PER_THRUSTER = ('kt_per_rho', 'ka_per_rho', 'reverse_thrust_ratio', 'dead_band', 'thrust_min',
+                 'thrust_max', 'motor_kv', 'motor_kq', 'speed_loop_gain', 'drive_voltage_max')
 
 
 class RovModel(VesselModel):
@@ -108,23 +115,7 @@ class RovModel(VesselModel):
         self.drag_centre_height = p('drag_centre_height', -1.0, 1.0)
         self.disturbance = np.array([p(f'disturbance_{a}', -1000.0, 1000.0)
                                      for a in ('surge', 'sway', 'heave', 'yaw')])
-        # thrusters
-        self.arm_port = p('arm_port', 0.0, 5.0, low_open=True)
-        self.arm_starboard = p('arm_starboard', 0.0, 5.0, low_open=True)
-        self.inclination = p('inclination', 0.0, math.pi / 2.0, low_open=True)
-        if self.inclination >= math.pi / 2.0:   # horizontal inclined thrusters give no heave
-            raise ParameterError('inclination', self.inclination, '(0, pi/2) rad')
-        self.thrust_forward_max = p('thrust_forward_max', 0.0, low_open=True)
-        self.thrust_reverse_max = p('thrust_reverse_max', 0.0, low_open=True)
-        self.thrust_dead_band = p('thrust_dead_band', 0.0, self.thrust_forward_max)
-        diameter = p('propeller_diameter', 0.0, 2.0, low_open=True)
-        k1 = p('advance_coefficient', 0.0, 1.0)
-        k2 = p('induced_velocity_coefficient', 0.0, low_open=True)
-        self.reverse_thrust_ratio = p('reverse_thrust_ratio', 0.0, 1.0, low_open=True)
-        self.motor_kv = p('motor_kv', 0.0, low_open=True)
-        self.motor_kq = p('motor_kq', 0.0, low_open=True)
-        self.speed_loop_gain = p('speed_loop_gain', 0.0)
-        self.drive_voltage_max = p('drive_voltage_max', 0.0, low_open=True)
+        self._thrusters()
         # tether (docs/rov.md#tether); length 0: no tether
         self.tether_length = p('tether_length', 0.0, 10000.0)
         self.tether_diameter = p('tether_diameter', 0.0, 0.2, low_open=True)
@@ -132,19 +123,6 @@ class RovModel(VesselModel):
         self.tether_surface = (p('tether_surface_north', -1e6, 1e6),
                                p('tether_surface_east', -1e6, 1e6))
 
-        area = math.pi * diameter ** 2 / 4.0
-        self._kt_per_rho = 2.0 * area * (k2 * diameter) ** 2        # K_T / rho
-        self._ka_per_rho = 2.0 * area * k2 * (2.0 * k1 - 1.0) * diameter
-        self.configuration = configuration_matrix(self.arm_port, self.arm_starboard,
-                                                  self.inclination)
-        self.thrust_min = np.full(4, -self.thrust_reverse_max)
-        self.thrust_max = np.full(4, self.thrust_forward_max)
-        self.thruster_names = list(THRUSTER_NAMES)
-        # u_a = advance @ [u_r, v_r, w_r, r]: axis . v_r plus the yaw-rate term of F1/F2
-        # (omega x r_j with r_j = (0, -+L, 0)); the inclined thrusters sit at x = 0 with axes
-        # through the roll axis, so rotation adds nothing along their axes.
-        yaw_arm = np.array([[self.arm_port], [-self.arm_starboard], [0.0], [0.0]])
-        self._advance = np.hstack([thruster_axes(self.inclination), yaw_arm])
         self._weight = self.mass_in_air * GRAVITY
         self._last_t, self._last_env = 0.0, None
         self.kernel_params = tuple(RovParams(
@@ -154,15 +132,50 @@ class RovModel(VesselModel):
             drag_centre_height=self.drag_centre_height, inertia=tuple(self.inertia.tolist()),
             disturbance=tuple(self.disturbance.tolist()),
             configuration=self.configuration, advance=self._advance,
-            kt_per_rho=self._kt_per_rho, ka_per_rho=self._ka_per_rho,
-            reverse_thrust_ratio=self.reverse_thrust_ratio, dead_band=self.thrust_dead_band,
-            thrust_min=-self.thrust_reverse_max, thrust_max=self.thrust_forward_max,
-            motor_kv=self.motor_kv, motor_kq=self.motor_kq, speed_loop_gain=self.speed_loop_gain,
-            drive_voltage_max=self.drive_voltage_max,
+            **{k: tuple(getattr(self, k).tolist()) for k in _PER_THRUSTER},
             tether_drag_per_rho=0.5 * self.tether_drag_coefficient * self.tether_diameter
             * self.tether_length,
             tether_surface=self.tether_surface, tether_nodes=tuple(_TETHER_NODES.tolist()),
             tether_weights=tuple(_TETHER_WEIGHTS.tolist())))
+
+    def _thrusters(self):
+        """The thruster set and each thruster's shaft constants (docs/rov.md#thrusters)."""
+        ts = self.thrusters = ThrusterSet(self.params.get('thrusters'))
+        names = list(ts.names)
+        if len(ts) != 4:
+            raise ParameterError('thrusters', names, 'four thrusters (the state holds four shaft '
+                                 'speeds)')
+        if 3 in ts.rows or 4 in ts.rows:
+            raise ParameterError('thrusters', names, 'thrusters whose thrust gives no roll or '
+                                 'pitch moment (the model applies it to surge, sway, heave and '
+                                 'yaw only)')
+        self.thruster_names = names
+        self.thrust_min, self.thrust_max = ts.thrust_min, ts.thrust_max
+        # tau = [X, Y, Z, N] = configuration @ thrusts
+        self.configuration = ts.wrench_matrix[[0, 1, 2, 5]]
+        # u_a = advance @ [u_r, v_r, w_r, r]: the water speed along each axis, d . v_r, plus the
+        # yaw rate's d . (omega x r_j) = r (r_j x d)_z, the set's N row (the roll and pitch rates'
+        # terms are the K and M rows, zero here)
+        self._advance = np.hstack([ts.axes, ts.wrench_matrix[5:6].T])
+        shafts = [ParamReader(d, f'thrusters.{j}.dynamics') for j, d in enumerate(ts.dynamics)]
+
+        def each(key, **limits):
+            return np.array([r.number(key, None, **limits) for r in shafts])
+        self.dead_band = np.array([r.number('dead_band', None, 0.0, high)
+                                   for r, high in zip(shafts, ts.thrust_max.tolist())])
+        diameter = each('propeller_diameter', low=0.0, high=2.0, low_open=True)
+        k1 = each('advance_coefficient', low=0.0, high=1.0)
+        k2 = each('induced_velocity_coefficient', low=0.0, low_open=True)
+        self.reverse_thrust_ratio = each('reverse_thrust_ratio', low=0.0, high=1.0, low_open=True)
+        self.motor_kv = each('motor_kv', low=0.0, low_open=True)
+        self.motor_kq = each('motor_kq', low=0.0, low_open=True)
+        self.speed_loop_gain = each('speed_loop_gain', low=0.0)
+        self.drive_voltage_max = each('drive_voltage_max', low=0.0, low_open=True)
+        for r in shafts:
+            r.finish()
+        area = math.pi * diameter ** 2 / 4.0
+        self.kt_per_rho = 2.0 * area * (k2 * diameter) ** 2        # K_T / rho
+        self.ka_per_rho = 2.0 * area * k2 * (2.0 * k1 - 1.0) * diameter
 
     # ---- dynamics ---------------------------------------------------------------------------
     def kernel_args(self, cmd, env):
@@ -210,8 +223,8 @@ def thrusts(params, omega, ur, vr, wr, r, rho):
     for j in range(4):
         w = omega[j]
         aw = abs(w)
-        thrust = rho * (P.kt_per_rho * w * aw + P.ka_per_rho * ua[j] * aw)
-        out[j] = P.reverse_thrust_ratio * thrust if w < 0.0 else thrust
+        thrust = rho * (P.kt_per_rho[j] * w * aw + P.ka_per_rho[j] * ua[j] * aw)
+        out[j] = P.reverse_thrust_ratio[j] * thrust if w < 0.0 else thrust
     return out
 
 
@@ -233,14 +246,14 @@ def shaft_accelerations(params, omega, demand, rho):
     P = RovParams(*params)
     out = np.empty(4)
     for j in range(4):
-        d = 0.0 if abs(demand[j]) < P.dead_band else demand[j]
-        d = min(max(d, P.thrust_min), P.thrust_max)
-        kt = P.kt_per_rho * rho * (P.reverse_thrust_ratio if d < 0.0 else 1.0)
+        d = 0.0 if abs(demand[j]) < P.dead_band[j] else demand[j]
+        d = min(max(d, P.thrust_min[j]), P.thrust_max[j])
+        kt = P.kt_per_rho[j] * rho * (P.reverse_thrust_ratio[j] if d < 0.0 else 1.0)
         omega_d = np.sign(d) * math.sqrt(abs(d) / kt)
-        feed_forward = P.motor_kq * omega_d * abs(omega_d)
-        volts = (feed_forward + P.speed_loop_gain * (omega_d - omega[j])) / P.motor_kv
-        volts = min(max(volts, -P.drive_voltage_max), P.drive_voltage_max)
-        out[j] = P.motor_kv * volts - P.motor_kq * omega[j] * abs(omega[j])
+        feed_forward = P.motor_kq[j] * omega_d * abs(omega_d)
+        volts = (feed_forward + P.speed_loop_gain[j] * (omega_d - omega[j])) / P.motor_kv[j]
+        volts = min(max(volts, -P.drive_voltage_max[j]), P.drive_voltage_max[j])
+        out[j] = P.motor_kv[j] * volts - P.motor_kq[j] * omega[j] * abs(omega[j])
     return out
 
 
