@@ -6,9 +6,12 @@ import numpy as np
 import pytest
 
 from vessel_control.laws.allocation import ThrustAllocator
-from vessel_sim.models.thruster_geometry import configuration_matrix
 
-T_ROV = configuration_matrix(0.30, 0.30, math.radians(45.0))
+# The ROV's configuration matrix (docs/rov.md#layout-and-configuration-matrix): L3 = L4 = 0.30 m,
+# e = 45 deg; rows X, Y, Z, N
+C = math.cos(math.radians(45.0))
+T_ROV = np.array([[1.0, 1.0, 0.0, 0.0], [0.0, 0.0, -C, C], [0.0, 0.0, C, C],
+                  [0.30, -0.30, 0.0, 0.0]])
 FMIN, FMAX = np.full(4, -70.0), np.full(4, 100.0)
 
 

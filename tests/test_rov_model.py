@@ -13,7 +13,7 @@ from vessel_sim.registry import model_class
 from vessel_sim.models.base import ParameterError, rk4_step
 from vessel_sim.models.products import kinematics
 from vessel_sim.models.rov import RovModel
-from vessel_sim.models.thruster_geometry import configuration_matrix, from_params
+from vessel_sim.models.thrusters import ThrusterSet
 
 PARAMS = os.path.join(os.path.dirname(__file__), '..', 'ros_ws', 'src', 'vessel_sim', 'params',
                       'rov.yaml')
@@ -109,6 +109,19 @@ def test_position_and_attitude_rates_are_the_6dof_kinematics():
     assert xdot[0:6] == pytest.approx(kinematics(x[0:6], x[6:12]), abs=1e-12)
 
 
+def rov_thrusters(L3, L4, e, params):
+    """The ROV's four thrusters on arms L3, L4 and inclined by e, written out as the parameter
+    file does (docs/rov.md#layout-and-configuration-matrix), with its limits and shaft model."""
+    c, s = math.cos(e), math.sin(e)
+    given = params['thrusters'][0]
+    rows = [('F1', [0.0, -L3, 0.0], [1.0, 0.0, 0.0]), ('F2', [0.0, L4, 0.0], [1.0, 0.0, 0.0]),
+            ('F3', [0.0, -L3 * c, L3 * s], [0.0, -c, s]),
+            ('F4', [0.0, L4 * c, L4 * s], [0.0, c, s])]
+    return [{'name': name, 'position': position, 'direction': direction,
+             'thrust_min': given['thrust_min'], 'thrust_max': given['thrust_max'],
+             'dynamics': dict(given['dynamics'])} for name, position, direction in rows]
+
+
 def distribution_table(F, L3, L4, e):
     """Thruster shares for a unit demand of each DOF (the seed's table,
     docs/rov.md#layout-and-configuration-matrix)."""
@@ -123,7 +136,9 @@ def distribution_table(F, L3, L4, e):
 @pytest.mark.parametrize('L3,L4,e', [(0.30, 0.30, math.radians(45.0)),
                                      (0.22, 0.35, math.radians(38.0))])
 def test_inverse_configuration_matrix_is_the_seed_distribution_table(L3, L4, e):
-    T_inv = np.linalg.inv(configuration_matrix(L3, L4, e))
+    params = rov_params()
+    model = RovModel(rov_params(thrusters=rov_thrusters(L3, L4, e, params)))
+    T_inv = np.linalg.inv(model.configuration)
     for row, shares in distribution_table(7.0, L3, L4, e).items():
         tau = np.zeros(4)
         tau[row] = 7.0
@@ -132,12 +147,20 @@ def test_inverse_configuration_matrix_is_the_seed_distribution_table(L3, L4, e):
 
 def test_model_and_parameter_file_share_one_configuration():
     params = rov_params()
-    T, fmin, fmax = from_params(params)
+    thrusters = ThrusterSet(params['thrusters'])
     model = RovModel(params)
-    assert np.array_equal(T, model.configuration)
-    assert np.array_equal(fmin, model.thrust_min) and np.array_equal(fmax, model.thrust_max)
-    # less astern (docs/rov.md#thrust-and-limits)
-    assert fmax[0] == pytest.approx(100.0) and -fmin[0] < fmax[0]
+    assert thrusters.rows == (0, 1, 2, 5)        # X, Y, Z, N: no roll or pitch moment
+    assert np.array_equal(thrusters.configuration, model.configuration)
+    assert np.array_equal(thrusters.thrust_min, model.thrust_min)
+    assert np.array_equal(thrusters.thrust_max, model.thrust_max)
+    assert model.thruster_names == ['F1_port_horizontal', 'F2_starboard_horizontal',
+                                    'F3_port_inclined', 'F4_starboard_inclined']
+    # the parameter file's layout is the docs' choice L3 = L4 = 0.30 m, e = 45 deg
+    # (docs/rov.md#choices-where-the-source-is-lost)
+    chosen = RovModel(rov_params(thrusters=rov_thrusters(0.30, 0.30, math.radians(45.0), params)))
+    assert model.configuration == pytest.approx(chosen.configuration, abs=1e-15)
+    # 100 N ahead, less astern (docs/rov.md#thrust-and-limits)
+    assert np.all(model.thrust_max == 100.0) and np.all(model.thrust_min == -70.0)
 
 
 def test_positive_thrust_directions_in_frd():
@@ -223,7 +246,6 @@ def test_shaft_lag_delays_thrust():
 
 @pytest.mark.parametrize('key,value', [('mass_in_air', -80.0), ('inertia_sway', -1.0),
                                        ('drag_heave_up_quadratic', -5.0),
-                                       ('thrust_forward_max', 0.0), ('inclination', 1.6),
                                        ('tether_length', -1.0), ('tether_diameter', 0.0),
                                        ('tether_drag_coefficient', -0.5)])
 def test_invalid_parameter_names_itself(key, value):
@@ -232,11 +254,49 @@ def test_invalid_parameter_names_itself(key, value):
     assert err.value.name == key and key in str(err.value)
 
 
+@pytest.mark.parametrize('index,key,value,allowed', [
+    (0, 'thrust_max', 0.0, '> 0.0'), (3, 'dynamics.motor_kv', -33.0, '> 0.0'),
+    (1, 'dynamics.dead_band', 150.0, '[0.0, 100.0]'),          # within the thruster's limit
+    (2, 'dynamics.reverse_thrust_ratio', 1.5, '(0.0, 1.0]')])
+def test_invalid_thruster_parameter_names_itself(index, key, value, allowed):
+    params = rov_params()
+    entry = params['thrusters'][index]
+    if '.' in key:
+        entry['dynamics'][key.split('.')[1]] = value
+    else:
+        entry[key] = value
+    with pytest.raises(ParameterError) as err:
+        RovModel(params)
+    assert err.value.name == f'thrusters.{index}.{key}' and allowed in str(err.value)
+
+
 def test_missing_parameter_names_itself():
     params = rov_params()
-    del params['motor_kq']
-    with pytest.raises(ParameterError, match='motor_kq'):
+    del params['tether_length']
+    with pytest.raises(ParameterError, match='tether_length'):
         RovModel(params)
+    params = rov_params()
+    del params['thrusters'][2]['dynamics']['motor_kq']
+    with pytest.raises(ParameterError, match=r"'thrusters\.2\.dynamics\.motor_kq'"):
+        RovModel(params)
+
+
+def test_a_misspelt_shaft_constant_names_itself():
+    params = rov_params()
+    params['thrusters'][1]['dynamics']['motor_kw'] = 33.0
+    with pytest.raises(ParameterError, match=r"'thrusters\.1\.dynamics\.motor_kw'.*motor_kv"):
+        RovModel(params)
+
+
+def test_the_model_refuses_a_set_it_cannot_integrate():
+    params = rov_params()
+    with pytest.raises(ParameterError, match='four thrusters'):
+        RovModel(rov_params(thrusters=params['thrusters'][:3]))
+    # F1 moved 0.1 m below the CG: its thrust pitches the bow up, a moment the model lacks
+    params['thrusters'][0]['position'] = [0.0, -0.30, 0.1]
+    with pytest.raises(ParameterError, match='no roll or pitch moment') as err:
+        RovModel(params)
+    assert err.value.name == 'thrusters'
 
 
 def test_registered_under_rov():

@@ -115,7 +115,7 @@ def test_full_ahead_across_the_tether_settles_where_thrust_meets_both_drags():
     m = model(tether_surface_north=0.0, tether_surface_east=-1e5, net_buoyancy=0.0,
               drag_centre_height=0.0)
     b, c = m.drag[0][0], m.drag[0][1]
-    omega = math.sqrt(100.0 / (RHO * m._kt_per_rho))      # the speed loop's shaft speed for 100 N
+    omega = math.sqrt(100.0 / (RHO * m.kt_per_rho[0]))    # the speed loop's shaft speed for 100 N
     shafts = np.array([omega, omega, 0.0, 0.0])
 
     def surplus(u):

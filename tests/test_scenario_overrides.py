@@ -15,11 +15,11 @@ from vessel_sim.scenario import load_scenario
 def test_a_world_level_set_applies_to_every_vessel_and_one_vessels_own_wins():
     w = load_scenario('mixed_ship_passes_rov', [
         'vessels.1.plots=vessel_sim.plots.rov:station_keeping', 'plots=null', 'metrics=null',
-        'model.thrust_forward_max=90.0', 'vessels.0.model={}'])
+        'model.tether_length=90.0', 'vessels.0.model={}'])
     ship, rov = w['vessels']
     assert ship['plots'] is None and ship['metrics'] is None
     assert rov['plots'] == 'vessel_sim.plots.rov:station_keeping' and rov['metrics'] is None
-    assert rov['model'] == {'thrust_forward_max': 90.0} and ship['model'] == {}
+    assert rov['model'] == {'tether_length': 90.0} and ship['model'] == {}
 
 
 def test_a_misspelt_world_key_is_named():

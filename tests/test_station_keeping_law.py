@@ -13,7 +13,6 @@ from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
 from vessel_sim.models.base import rk4_step, wrap_angle
 from vessel_sim.models.rov import RovModel
-from vessel_sim.models.thruster_geometry import from_params
 
 PARAMS = os.path.join(os.path.dirname(__file__), '..', 'ros_ws', 'src', 'vessel_sim', 'params',
                       'rov.yaml')
@@ -139,8 +138,7 @@ def closed_loop(seed=7, duration=120.0):
     params = load_vessel_config('rov', path=PARAMS)['model']
     model = RovModel(params)
     env = Environment({'current': {'speed': 0.3, 'direction': math.pi / 2}, 'seabed_depth': 15})
-    T, fmin, fmax = from_params(params)
-    alloc = ThrustAllocator(T, fmin, fmax)
+    alloc = ThrustAllocator(model.configuration, model.thrust_min, model.thrust_max)
     law = StationKeepingLaw(INERTIA, RATE, LIMIT)
     dr = DeadReckoning(heading_crossover=0.2)
     rng = np.random.default_rng(seed)
