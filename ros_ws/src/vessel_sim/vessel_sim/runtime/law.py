@@ -100,15 +100,15 @@ class Law:
     def vessel_config(self, default):
         """The loaded parameter file (config.load_vessel_config) of the vessel this law controls:
         parameter `vessel`, a registered vessel (default `default`), and `params_file` (default
-        the vessel's own), as the plant reads them."""
-        vessel = self.params.choice('vessel', registry.names(), default)
+        the vessel's own), as the plant reads them. The vessel's name is then `self.vessel`."""
+        self.vessel = self.params.choice('vessel', registry.names(), default)
         params_file = self.params.text('params_file', '')
         try:
-            return load_vessel_config(vessel, params_file or None)
+            return load_vessel_config(self.vessel, params_file or None)
         except ParameterError:
             raise
         except (ValueError, OSError, yaml.YAMLError) as e:
-            raise ParameterError('params_file', params_file or vessel,
+            raise ParameterError('params_file', params_file or self.vessel,
                                  f'a readable file ({" ".join(str(e).split())})') from None
 
     def subscribe(self, topic, msg_type, handler, schedule=False):
