@@ -144,21 +144,24 @@ def excitation(vessel, fields):
 
 
 def scenario_jobs(pattern):
-    from vessel_sim.scenario import load_scenario, plant_parameters
+    from vessel_sim.scenario import load_scenario, vessel_parameters
     jobs = []
     for path in sorted(glob.glob(os.path.join(SRC, 'vessel_sim', 'scenarios', '*.yaml'))):
         name = os.path.basename(path)[:-5]
         if pattern and not fnmatch.fnmatch(name, pattern):
             continue
-        s = load_scenario(path)
-        params = plant_parameters(s)
-        overrides = {k: v for k, v in params.items() if k.startswith(('model.', 'sensors.'))}
-        jobs.append({'name': name, 'vessel': s['vessel'], 'seed': int(s['seed']),
-                     'dt': s.get('dt'), 'duration': float(s['duration']),
-                     'control_rate': float(s['control_rate']), 'overrides': overrides,
-                     'initial': dict(s['initial']), 'environment': dict(s['environment']),
-                     'timeline': s['commands'], 'nodes': s['nodes'],
-                     'setpoints': s['setpoints']})
+        w = load_scenario(path)
+        if len(w['vessels']) != 1:          # a world of several: no one model to compare
+            continue
+        v = w['vessels'][0]
+        params = vessel_parameters(v, ros=False)
+        overrides = {k: p for k, p in params.items() if k.startswith(('model.', 'sensors.'))}
+        jobs.append({'name': name, 'vessel': v['vessel'], 'seed': int(w['seed']),
+                     'dt': v.get('dt'), 'duration': float(w['duration']),
+                     'control_rate': float(w['control_rate']), 'overrides': overrides,
+                     'initial': dict(v['initial']), 'environment': dict(w['environment']),
+                     'timeline': v['commands'], 'nodes': v['nodes'],
+                     'setpoints': v['setpoints']})
     return jobs
 
 

@@ -22,6 +22,12 @@ from vessel_sim.param_reader import ParamReader
 from vessel_sim.runtime.vessel import VesselPlant
 
 VESSELS = registry.names()
+# [deg] each movable surface's travel, as the vessels' docs give it
+LIMITS = {'submarine': {'stern_planes_joint': 25.0, 'fairwater_planes_joint': 25.0,
+                        'rudder_joint': 25.0},
+          'ship': {'rudder_joint': 35.0},
+          'hydrofoil': {f'flap_{n}_joint': 5.0 for n in ('forward', 'aft_mid', 'aft_port',
+                                                         'aft_starboard')}}
 FT = 0.3048
 
 
@@ -132,11 +138,7 @@ def test_urdf_links_are_the_tf_frames_and_its_joints_the_transforms(kind):
             revolute[j.get('name')] = float(j.find('limit').get('upper'))
     assert sorted(revolute) == sorted(n for n, _ in tree.joint_positions(
         p.sim.model.actuator_state(p.sim.x, p.sim.cmd)))
-    limits = {'rov': {}, 'submarine': {'stern_planes_joint': 25.0, 'fairwater_planes_joint': 25.0,
-                                       'rudder_joint': 25.0},
-              'ship': {'rudder_joint': 35.0},
-              'hydrofoil': {f'flap_{n}_joint': 5.0 for n in ('forward', 'aft_mid', 'aft_port',
-                                                             'aft_starboard')}}[kind]
+    limits = LIMITS.get(kind, {})       # a vessel of fixed parts only: none
     assert revolute == pytest.approx({k: math.radians(v) for k, v in limits.items()})
 
 

@@ -40,7 +40,8 @@ def test_the_scan_finds_what_importlib_metadata_finds():
     ours = {f'{kind}.{name}': value for (kind, name), (_, value) in registry.plugins().items()}
     theirs = {e.name: e.value for e in importlib.metadata.entry_points(group=registry.GROUP)}
     assert ours == theirs
-    assert {'rov', 'submarine', 'ship', 'hydrofoil'} <= set(registry.names())
+    built_in = [n for n, m in registry.vessels().items() if m.model.startswith('vessel_sim.')]
+    assert len(built_in) == 4, built_in
 
 
 def test_every_manifest_names_parts_that_exist():
