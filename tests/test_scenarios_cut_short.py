@@ -5,6 +5,7 @@ import json
 
 import pytest
 
+from vessel_sim import registry
 from vessel_sim.scenario import list_scenarios, load_scenario
 from vessel_sim.tools.run import run_library, summarise
 
@@ -22,7 +23,13 @@ NOT_REACHED = {
 }
 
 
-@pytest.mark.parametrize('name', sorted(list_scenarios()))
+# the package's scenarios, and the reference scenarios of vessels from other packages (paths)
+SCENARIOS = sorted(list_scenarios()) + sorted(
+    m.reference.scenario for m in registry.vessels().values()
+    if m.reference.scenario not in list_scenarios())
+
+
+@pytest.mark.parametrize('name', SCENARIOS)
 def test_a_run_cut_short_writes_its_summary(name, tmp_path):
     world = load_scenario(name, [f'duration={CUT}'])
     series, wall = run_library(world, str(tmp_path), show_progress=False)

@@ -326,9 +326,10 @@ def vessel_parameters(v, ros=True):
 
 def node_parameters(world, node, vessel):
     """Parameters of a law's node of `vessel`, as ROS parameters hold them (in the graph and
-    the library loop alike: a law reads the same values wherever it runs). In a world of
-    several vessels, the frames it names are prefixed with the vessel's name, as the plant's."""
-    p = {'rate': float(world['control_rate'])}
+    the library loop alike: a law reads the same values wherever it runs): the rate, the
+    vessel it runs for (Law.vessel_config binds to it) and, in a world of several vessels, the
+    prefix of the frames it names, as the plant's."""
+    p = {'rate': float(world['control_rate']), 'vessel': vessel['vessel']}
     if len(world['vessels']) > 1:
         p['frame_prefix'] = vessel['name'] + '/'
     p.update(node.get('parameters') or {})

@@ -90,6 +90,9 @@ class Law:
         if self.frame_prefix and not self.frame_prefix.endswith('/'):
             raise ParameterError('frame_prefix', self.frame_prefix,
                                  "'' or a name ending in /, e.g. rov2/")
+        # the vessel it runs for: scripts/run and the library loop name it for every law
+        # (scenario.node_parameters); a law that reads the vessel's file calls vessel_config
+        self.vessel = params.choice('vessel', ('',) + registry.names(), '')
         self.diag = Diagnostics(context.name, self.node_name, context.publish_diagnostics,
                                 context.log)
         self.inputs, self.outputs, self._handlers = [], [], {}
@@ -101,7 +104,7 @@ class Law:
         """The loaded parameter file (config.load_vessel_config) of the vessel this law controls:
         parameter `vessel`, a registered vessel (default `default`), and `params_file` (default
         the vessel's own), as the plant reads them. The vessel's name is then `self.vessel`."""
-        self.vessel = self.params.choice('vessel', registry.names(), default)
+        self.vessel = self.vessel or default
         params_file = self.params.text('params_file', '')
         try:
             return load_vessel_config(self.vessel, params_file or None)
