@@ -1,15 +1,17 @@
 # The test boat (tests/plugins/test_boat): a made-up 2 m, 55 kg craft with round numbers, not a
 # vessel of any source. It exists to show that a vessel outside vessel_sim runs everywhere the
-# built-in ones do; no figure of it is validated.
+# built-in ones do; no figure of it is validated. Its sway and yaw damping are high (a hull with
+# skegs) so that its own plain PD heading law (heading_hold.py) settles: with 100 kg in sway and a
+# third of this damping, the Munk moment (m_u - m_v) u v kept it swinging 40 deg about the target.
 model:
   mass_surge: "70 kg"                 # 55 kg and its added mass in surge
-  mass_sway: "100 kg"
+  mass_sway: "80 kg"
   inertia_yaw: "25 kg m^2"
   damping_surge_linear: 20.0          # N/(m/s)
   damping_surge_quadratic: 10.0       # N/(m/s)^2
-  damping_sway_linear: 60.0
+  damping_sway_linear: 150.0
   damping_sway_quadratic: 40.0
-  damping_yaw_linear: 15.0            # N m/(rad/s)
+  damping_yaw_linear: 40.0            # N m/(rad/s)
   damping_yaw_quadratic: 5.0
   # two fixed thrusters 0.4 m either side of the centre line at the CG's height, pointing forward:
   # they push surge and yaw (vessel_sim/models/thrusters.py), the thrust a first-order lag
