@@ -3,7 +3,8 @@ import math
 
 import numpy as np
 
-from vessel_sim.models.base import GRAVITY, Truth, rotation_ned_from_body
+from vessel_sim.models.base import Truth
+from vessel_sim.models.equations import GRAVITY, rotation_ned_from_body
 
 G = GRAVITY
 DEG = math.pi / 180.0

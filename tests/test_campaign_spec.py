@@ -3,7 +3,7 @@ seeded from the case, every case a list of --set overrides, bad specs named."""
 import pytest
 
 from vessel_sim.campaign.spec import from_mapping, parse_seeds
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 
 
 def test_seeds_ranges_and_lists():

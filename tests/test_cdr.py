@@ -131,7 +131,7 @@ def test_actuator_state_from_a_model_equals_the_message_built_from_it(vessel):
     sim = Simulation.from_config(vessel, initial={'u': 2.0} if vessel == 'ship' else {})
     for _ in range(3):
         sim.step()
-    fields = sim.model.actuator_state(sim.x, sim.cmd)
+    fields = sim.model.actuator_state(sim.t, sim.x, sim.cmd, sim.env)
     msg = ActuatorState()
     msg.header.stamp.sec, msg.header.stamp.nanosec = 12, 345
     for key, value in fields.items():

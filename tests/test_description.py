@@ -17,8 +17,7 @@ from vessel_sim import registry
 from vessel_sim import frames
 from vessel_sim.description.tree import WORLD_FRAME
 from vessel_sim.description.urdf import robot_description
-from vessel_sim.models.base import ParameterError
-from vessel_sim.param_reader import ParamReader
+from vessel_sim.parameters import ParameterError, ParamReader
 from vessel_sim.runtime.vessel import VesselPlant
 
 VESSELS = registry.names()
@@ -137,7 +136,7 @@ def test_urdf_links_are_the_tf_frames_and_its_joints_the_transforms(kind):
             assert j.get('type') == 'revolute'
             revolute[j.get('name')] = float(j.find('limit').get('upper'))
     assert sorted(revolute) == sorted(n for n, _ in tree.joint_positions(
-        p.sim.model.actuator_state(p.sim.x, p.sim.cmd)))
+        p.sim.model.actuator_state(p.sim.t, p.sim.x, p.sim.cmd, p.sim.env)))
     limits = LIMITS.get(kind, {})       # a vessel of fixed parts only: none
     assert revolute == pytest.approx({k: math.radians(v) for k, v in limits.items()})
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from vessel_sim import frames
-from vessel_sim.models.base import rotation_ned_from_body
+from vessel_sim.models.equations import rotation_ned_from_body
 from vessel_sim.models.products import kinematics
 
 

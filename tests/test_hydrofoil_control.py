@@ -7,7 +7,7 @@ import pytest
 
 from hydrofoil_loop import run
 from vessel_control.laws.foil_height import FoilHeightLaw
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 
 FT, DEG = 0.3048, math.pi / 180
 LEVEL = np.array([0.0, 0.0, -9.81456])      # specific force of a level craft in steady flight

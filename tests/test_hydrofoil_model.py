@@ -7,7 +7,7 @@ import pytest
 from hydrofoil_loop import build
 from vessel_sim.config import load_vessel_config
 from vessel_sim.registry import model_class
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.hydrofoil import FLAPS, HydrofoilModel
 
 FT, LB, DEG = 0.3048, 4.4482216152605, math.pi / 180
@@ -188,7 +188,7 @@ def test_flap_servo_option_adds_states():
     cmd['flap_forward'][0] = 0.05
     xd = model.derivatives(0.0, x, cmd, env)
     assert xd[12] == pytest.approx(0.5) and np.all(xd[13:16] == 0.0)
-    assert model.actuator_state(x, cmd)['flaps']['forward'] == 0.0
+    assert model.actuator_state(0.0, x, cmd, env)['flaps']['forward'] == 0.0
 
 
 @pytest.mark.parametrize('key,value', [('mass', -1.0), ('mass', float('nan')),

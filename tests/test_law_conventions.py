@@ -26,8 +26,7 @@ from vessel_sim.registry import path_of
 from vessel_sim.bag.stamps import cdr_stamp_ns
 from vessel_sim.bag.writer import BagWriter
 from vessel_sim.config import load_vessel_config, params_dir
-from vessel_sim.models.base import ParameterError
-from vessel_sim.param_reader import ParamReader
+from vessel_sim.parameters import ParameterError, ParamReader
 from vessel_sim.runtime.cdr import serialize
 from vessel_sim.runtime.diagnostics import OK, WARN
 from vessel_sim.runtime.engine import LawRunner

@@ -9,7 +9,7 @@ from vessel_sim import manoeuvres as mv
 from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
 from vessel_sim.metrics import ship as ms
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.ship import ShipModel
 
 KN = 1852.0 / 3600.0

@@ -8,7 +8,7 @@ import pytest
 
 from vessel_sim.models.products import dot3, kinematics, lag_update, mat3_vec, mat3t_vec, \
     mat4_vec
-from vessel_sim.models.base import euler_rate_matrix, rotation_ned_from_body
+from vessel_sim.models.equations import euler_rate_matrix, rotation_ned_from_body
 
 
 @numba.njit

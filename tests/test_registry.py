@@ -10,7 +10,7 @@ import pytest
 
 from vessel_sim import registry
 from vessel_sim.config import load_vessel_config, params_dir
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 

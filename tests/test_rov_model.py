@@ -10,7 +10,8 @@ import pytest
 from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
 from vessel_sim.registry import model_class
-from vessel_sim.models.base import ParameterError, rk4_step
+from vessel_sim.models.base import rk4_step
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.products import kinematics
 from vessel_sim.models.rov import RovModel
 from vessel_sim.models.thrusters import ThrusterSet
@@ -68,8 +69,9 @@ def test_constant_thrust_gives_drag_balance_speed(case, demand, axis, row, name,
     # identified frame drag alone (no tether, tests/test_rov_tether.py).
     params = rov_params(net_buoyancy=0.0, drag_centre_height=0.0, tether_length=0.0)
     model = RovModel(params)
-    x, cmd = run(model, still_water(), model.initial_state({'down': 5.0}), demand, 40.0)
-    produced = np.array(model.actuator_state(x, cmd)['thruster_thrust'])
+    env = still_water()
+    x, cmd = run(model, env, model.initial_state({'down': 5.0}), demand, 40.0)
+    produced = np.array(model.actuator_state(40.0, x, cmd, env)['thruster_thrust'])
     force = float(model.configuration[row] @ produced)
     coeffs = [params[f'drag_{name}_{d}_{k}'] for d in (pos, neg) for k in ('linear', 'quadratic')]
     expected = steady_speed(*coeffs, force)
@@ -82,7 +84,8 @@ def test_drag_balance_holds_for_velocity_relative_to_the_water():
     model = RovModel(params)
     env = Environment({'current': {'speed': 0.2, 'direction': 0.0}, 'seabed_depth': 15})
     x, cmd = run(model, env, model.initial_state({'down': 5.0}), [20, 20, 0, 0], 40.0)
-    force = float(model.configuration[0] @ model.actuator_state(x, cmd)['thruster_thrust'])
+    force = float(model.configuration[0] @ model.actuator_state(40.0, x, cmd,
+                                                                env)['thruster_thrust'])
     relative = steady_speed(params['drag_surge_forward_linear'],
                             params['drag_surge_forward_quadratic'],
                             params['drag_surge_backward_linear'],
@@ -188,8 +191,10 @@ def test_drag_above_the_cg_tilts_the_moving_vehicle(demand, angle, row):
     # thrusters push at CG height): roll = asin(-h Y / (W BG)), pitch = asin(h X / (W BG)).
     params = rov_params(net_buoyancy=0.0, tether_length=0.0)    # the frame's drag = -thrust
     model = RovModel(params)
-    x, cmd = run(model, still_water(), model.initial_state({'down': 5.0}), demand, 40.0)
-    tau = model.configuration @ np.array(model.actuator_state(x, cmd)['thruster_thrust'])
+    env = still_water()
+    x, cmd = run(model, env, model.initial_state({'down': 5.0}), demand, 40.0)
+    tau = model.configuration @ np.array(model.actuator_state(40.0, x, cmd,
+                                                              env)['thruster_thrust'])
     couple = params['mass_in_air'] * 9.80665 * params['buoyancy_centre_height']
     h = params['drag_centre_height']
     sign = -1.0 if angle == 3 else 1.0
@@ -206,8 +211,9 @@ def test_buoyancy_above_weight_makes_the_idle_vehicle_rise():
 
 def bollard(model, demand, duration=3.0):
     """Vehicle held still: produced thrust and saturation flags after `duration`."""
-    x, cmd = run(model, still_water(), model.initial_state({}), demand, duration, hold=True)
-    state = model.actuator_state(x, cmd)
+    env = still_water()
+    x, cmd = run(model, env, model.initial_state({}), demand, duration, hold=True)
+    state = model.actuator_state(duration, x, cmd, env)
     return np.array(state['thruster_thrust']), state['thruster_saturated'], x[12:16]
 
 
@@ -235,7 +241,7 @@ def test_shaft_lag_delays_thrust():
         x = rk4_step(model, t, x, cmd, env, 0.01)
         x[0:12] = 0.0
         t += 0.01
-        history.append(model.actuator_state(x, cmd)['thruster_thrust'][0])
+        history.append(model.actuator_state(t, x, cmd, env)['thruster_thrust'][0])
     history = np.array(history)
     assert history[1] < 0.2 * 50.0                # 20 ms after the step: far from the demand
     assert np.all(np.diff(history) >= -1e-9)      # rises without overshoot

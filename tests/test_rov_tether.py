@@ -12,7 +12,9 @@ from scipy.optimize import brentq
 
 from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
-from vessel_sim.models.base import ParameterError, rk4_step, rotation_ned_from_body
+from vessel_sim.models.base import rk4_step
+from vessel_sim.models.equations import rotation_ned_from_body
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.rov import RovModel, tether_force, thrusts
 
 PARAMS = os.path.join(os.path.dirname(__file__), '..', 'ros_ws', 'src', 'vessel_sim', 'params',

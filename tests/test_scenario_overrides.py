@@ -8,7 +8,7 @@ import subprocess
 import pytest
 
 from graph import ROOT, RosGraph
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.scenario import load_scenario
 
 

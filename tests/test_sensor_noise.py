@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from vessel_sim.sensors.noise import NoiseChannel, noise_from_config
-from vessel_sim.param_reader import ParamReader
+from vessel_sim.parameters import ParamReader
 
 
 def rng(seed=0):

@@ -8,7 +8,7 @@ import pytest
 
 from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.sensors.factory import make_sensors
 
 from sensor_truth import DEG, G, truth

@@ -8,7 +8,8 @@ from vessel_control.laws.heading import HeadingAutopilot
 from vessel_control.laws.nomoto import identify
 from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
-from vessel_sim.models.base import ParameterError, rk4_step
+from vessel_sim.models.base import rk4_step
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.ship import ShipModel
 
 KN = 1852.0 / 3600.0

@@ -9,7 +9,8 @@ from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
 from vessel_sim import manoeuvres as mv
 from vessel_sim.metrics import ship as ms
-from vessel_sim.models.base import ParameterError, rk4_step
+from vessel_sim.models.base import rk4_step
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.ship import ShipModel
 
 KN = 1852.0 / 3600.0
@@ -41,7 +42,7 @@ def test_design_point_at_22_knots(model):
 def test_course_stable(model, knots):
     """Linearised sway-yaw dynamics about the straight run: both eigenvalues stable."""
     x = model.initial_state({'u': knots * KN})
-    cmd = model.default_command()
+    cmd = model.initial_command(x)
     env = Environment({})
     f0 = model.derivatives(0.0, x, cmd, env)
     jac = np.zeros((2, 2))
@@ -72,7 +73,7 @@ def test_rudder_sign_at_the_ros_interface(model):
         x = rk4_step(model, k * 0.05, x, cmd, env, 0.05)
     assert x[11] > 0.0 and 0.0 < x[5] < math.pi
     assert x[12] < 0.0      # internal report sign: to starboard is negative
-    assert model.actuator_state(x, cmd)['surfaces']['rudder'] == pytest.approx(
+    assert model.actuator_state(1200 * 0.05, x, cmd, env)['surfaces']['rudder'] == pytest.approx(
         math.radians(20.0), abs=math.radians(0.5))
 
 

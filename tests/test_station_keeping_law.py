@@ -11,7 +11,8 @@ from vessel_control.laws.station_keeping import DeadReckoning, NavState, Setpoin
     StationKeepingLaw, gains_for_rate
 from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
-from vessel_sim.models.base import rk4_step, wrap_angle
+from vessel_sim.models.base import rk4_step
+from vessel_sim.models.equations import wrap_angle
 from vessel_sim.models.rov import RovModel
 
 PARAMS = os.path.join(os.path.dirname(__file__), '..', 'ros_ws', 'src', 'vessel_sim', 'params',

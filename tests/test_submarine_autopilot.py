@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.environment.world import Environment
 from vessel_sim.models.submarine import SubmarineModel
 from vessel_control.laws.heave_pitch_model import heave_pitch_model

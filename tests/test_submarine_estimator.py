@@ -4,7 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from vessel_sim.models.base import GRAVITY, ParameterError, rotation_ned_from_body
+from vessel_sim.models.equations import GRAVITY, rotation_ned_from_body
+from vessel_sim.parameters import ParameterError
 from vessel_control.laws.heave_estimator import HeaveEstimator
 from vessel_control.laws.vertical_overshoot import VerticalOvershoot
 

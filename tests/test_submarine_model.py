@@ -7,7 +7,8 @@ import pytest
 
 from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
-from vessel_sim.models.base import ParameterError, rk4_step
+from vessel_sim.models.base import rk4_step
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.submarine import SubmarineModel
 from vessel_control.laws.heave_pitch_model import heave_pitch_model
 
@@ -93,7 +94,7 @@ def test_pump_lineups_move_water_and_conserve_it_in_transfers(lineup, signs):
     np.testing.assert_allclose(moved, np.array(signs) * 3860.0, rtol=1e-9, atol=1e-6)
     if lineup in (3, 4):
         assert abs(np.sum(x[15:18] - start)) < 1e-9      # trim transfers conserve water
-    state = model.actuator_state(x, cmd)
+    state = model.actuator_state(0.0, x, cmd, env)
     assert state['pump_lineup'] == lineup
     assert state['tank_names'] == ['auxiliary', 'forward_trim', 'after_trim']
 
@@ -127,7 +128,7 @@ def test_surfaces_follow_orders_within_rate_and_position_limits():
     assert math.degrees(x[12]) == pytest.approx(25.0, abs=1e-3)
     # positive (ROS) rudder turns the bow to starboard: heading increases
     assert x[11] > 0.0
-    assert model.actuator_state(x, cmd)['surfaces']['rudder'] == pytest.approx(x[14])
+    assert model.actuator_state(0.0, x, cmd, env)['surfaces']['rudder'] == pytest.approx(x[14])
 
 
 def test_speed_settles_near_the_commanded_speed():

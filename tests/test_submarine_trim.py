@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.submarine import SubmarineModel
 from vessel_control.laws import trim as trimlaw
 

@@ -9,8 +9,7 @@ import yaml
 from geometry_msgs.msg import WrenchStamped
 
 from vessel_control.controllers.thrust_allocator import ThrustAllocator
-from vessel_sim.models.base import ParameterError
-from vessel_sim.param_reader import ParamReader
+from vessel_sim.parameters import ParameterError, ParamReader
 from vessel_sim.runtime.law import LawContext
 
 HALF_BEAM = 0.5

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from vessel_sim.config import load_vessel_config
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.thrusters import ThrusterSet, axis_names
 from vessel_sim.simulation import Simulation
 

@@ -5,7 +5,7 @@ and the exit code. Plus the statement files themselves: no open cause, and every
 its substitute."""
 import pytest
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.validation import extractors
 from vessel_sim.validation.cli import exit_code
 from vessel_sim.validation.judge import evaluate, settle

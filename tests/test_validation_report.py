@@ -12,7 +12,7 @@ import subprocess
 import pytest
 import yaml
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.validation.statements import (check_row, convert, load_rows, parse_value, selected,
                                               vessels as statement_vessels)
 

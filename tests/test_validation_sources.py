@@ -4,7 +4,7 @@ the figure of the source's own equations, to the digits the row prints."""
 import numpy as np
 import pytest
 
-from vessel_sim.validation import sources
+from vessel_sim.validation import figures, sources
 from vessel_sim.validation.statements import load_rows, parse_value
 
 
@@ -54,17 +54,17 @@ def test_the_hydrofoil_run_siblings_expect_the_thesis_equations_figures(rows, ru
 
 
 def test_the_design_siblings_expect_the_thesis_equations_roots(rows):
-    mimo = sources.natural_frequency(sources.hydrofoil_thesis_roots('mimo'))
+    mimo = figures.natural_frequency(sources.hydrofoil_thesis_roots('mimo'))
     assert abs(expected(rows['hydrofoil.design.mimo.natural_frequency_tf']) - mimo) <= 0.0051
-    roll = sources.slowest_root(sources.hydrofoil_thesis_roots('roll'))
+    roll = figures.slowest_root(sources.hydrofoil_thesis_roots('roll'))
     assert abs(expected(rows['hydrofoil.design.roll.slowest_root_tf']) - roll) <= 0.0051
 
 
 def test_the_rov_table_rises_like_v_to_the_2_55_where_its_motor_equation_gives_1(rows):
     table = list(rows.values())
     for axis in ('surge', 'sway', 'heave', 'yaw'):
-        figures = sources.rov_thrust_table(table, axis)
-        assert sorted(figures) == [0.7, 0.8, 0.9, 1.0, 1.5, 3.0]
-        assert abs(sources.thrust_exponent(figures) - 2.55) < 0.01
+        thrusts = sources.rov_thrust_table(table, axis)
+        assert sorted(thrusts) == [0.7, 0.8, 0.9, 1.0, 1.5, 3.0]
+        assert abs(figures.thrust_exponent(thrusts) - 2.55) < 0.01
         assert expected(rows[f'rov.thrust_table.{axis}.motor_equation']) == 1.0
-        assert sources.thrust_exponent({v: 7.0 * v for v in figures}) == pytest.approx(1.0)
+        assert figures.thrust_exponent({v: 7.0 * v for v in thrusts}) == pytest.approx(1.0)

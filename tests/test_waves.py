@@ -6,7 +6,7 @@ import pytest
 
 from vessel_sim.environment.waves import make_waves, spectrum_density
 from vessel_sim.environment.world import Environment
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 
 G = 9.81
 

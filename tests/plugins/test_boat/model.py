@@ -2,9 +2,9 @@
 two thrusters whose thrust follows its demand as a first-order lag. Heave, roll and pitch stay zero
 (a surface craft in calm water). Plain numpy: a plugin vessel needs no numba."""
 import numpy as np
-from vessel_sim.models.base import CommandField, ParameterError, VesselModel
+from vessel_sim.models.base import CommandField, VesselModel
+from vessel_sim.parameters import ParameterError, ParamReader
 from vessel_sim.models.thrusters import ThrusterSet
-from vessel_sim.param_reader import ParamReader
 
 
 def rates(t, x, p, demand):
@@ -66,7 +66,7 @@ class TestBoatModel(VesselModel):
     def kernel_args(self, cmd, env):
         return (self.kernel_params, np.asarray(cmd['thrusters'], dtype=float))
 
-    def actuator_state(self, x, cmd):
+    def actuator_state(self, t, x, cmd, env):
         demand = np.asarray(cmd['thrusters'], dtype=float)
         return {'thruster_names': list(self.thrusters.names),
                 'thruster_thrust': np.asarray(x[12:14], dtype=float).tolist(),

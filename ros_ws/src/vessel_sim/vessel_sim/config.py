@@ -10,7 +10,7 @@ import os
 
 import yaml
 
-from .models.base import ParameterError
+from .parameters import ParameterError
 from .registry import path_of, vessel as manifest
 from .units import convert_tree
 

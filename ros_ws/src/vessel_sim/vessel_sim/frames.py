@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from .models.base import rotation_ned_from_body
+from .models.equations import rotation_ned_from_body
 
 # v_enu = NED_TO_ENU @ v_ned ; v_flu = FRD_TO_FLU @ v_frd (both are their own inverse)
 NED_TO_ENU = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])

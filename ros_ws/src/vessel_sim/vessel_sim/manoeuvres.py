@@ -14,7 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .models.base import ParameterError, rk4_step, wrap_angle
+from .models.base import rk4_step
+from .models.equations import wrap_angle
+from .parameters import ParameterError
 
 SIDES = {'port': -1.0, 'starboard': 1.0}   # sign of a ROS rudder angle turning to that side
 
@@ -240,14 +242,14 @@ def run(model, env, manoeuvre, initial, duration, dt=None, control_rate=10.0,
     n_steps = int(round(duration / dt))
     every = max(1, int(round(1.0 / (control_rate * dt))))
     rows = np.zeros((n_steps + 1, 11))
-    cmd = model.default_command()
+    cmd = model.initial_command(x)
     t = 0.0
     for k in range(n_steps + 1):
         t = k * dt
         if k % every == 0:
             rudder, engine = manoeuvre.update(t, Observation(x[5], x[11], x[6], x[14]))
             cmd = {'rudder': np.array([rudder]), 'engine_order': np.array([engine])}
-        act = model.actuator_state(x, cmd)
+        act = model.actuator_state(t, x, cmd, env)
         rows[k] = (t, x[0], x[1], x[5], x[6], x[7], x[11], act['surfaces']['rudder'],
                    x[15], x[14], cmd['rudder'][0])
         if k < n_steps:

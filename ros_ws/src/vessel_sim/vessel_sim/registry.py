@@ -20,7 +20,7 @@ import sys
 from dataclasses import dataclass, field
 from functools import lru_cache
 
-from .models.base import ParameterError
+from .parameters import ParameterError
 
 GROUP = 'vessel_sim.plugins'
 KINDS = ('vessel', 'sensor', 'law')

@@ -12,7 +12,7 @@ import os
 
 import yaml
 
-from .models.base import ParameterError
+from .parameters import ParameterError
 
 _SOURCE_SCENARIOS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                  'scenarios')

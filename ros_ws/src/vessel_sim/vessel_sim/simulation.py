@@ -16,7 +16,8 @@ import numpy as np
 from .commands import check_command
 from .config import load_vessel_config
 from .environment.world import Environment
-from .models.base import ParameterError, rk4_step
+from .models.base import rk4_step
+from .parameters import ParameterError
 from .registry import model_class
 from .sensors.factory import make_sensors
 
@@ -30,7 +31,7 @@ class Simulation:
         self.dt_ns = int(round(dt * 1e9))
         self.x = np.array(x0, dtype=float)
         self.k = 0
-        self.cmd = model.default_command()
+        self.cmd = model.initial_command(self.x)
         self.sensor_every = {}
         for name, sensor in sensors.items():
             every = sensor.period / self.dt

@@ -21,7 +21,7 @@ import math
 import yaml
 from vessel_msgs.msg import ControlSurfaces, DepthPitchSetpoint, PropulsionCommand
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.runtime.law import Law
 
 from ..laws.lqr_depth_pitch import DepthPitchLQR

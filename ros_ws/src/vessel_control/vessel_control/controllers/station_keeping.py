@@ -25,7 +25,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import FluidPressure
 
 from vessel_sim import frames
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.thrusters import ThrusterSet
 from vessel_sim.runtime.law import Law, stamp_ns
 from vessel_sim.runtime.orientation import quaternion_problem

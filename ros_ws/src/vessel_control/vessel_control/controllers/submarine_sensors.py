@@ -16,7 +16,7 @@ from geometry_msgs.msg import TwistWithCovarianceStamped
 from sensor_msgs.msg import FluidPressure
 
 from vessel_sim import frames
-from vessel_sim.models.base import GRAVITY
+from vessel_sim.models.equations import GRAVITY
 from vessel_sim.runtime.law import REJECTED, stamp_ns
 
 from ..laws.heave_estimator import HeaveEstimator

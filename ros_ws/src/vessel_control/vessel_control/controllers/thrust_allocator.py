@@ -17,7 +17,7 @@ import math
 from geometry_msgs.msg import WrenchStamped
 from vessel_msgs.msg import ThrusterCommand
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.thrusters import AXIS_NAMES, ThrusterSet, axis_names
 from vessel_sim.runtime.law import Law
 

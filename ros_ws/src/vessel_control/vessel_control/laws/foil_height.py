@@ -33,7 +33,7 @@ import math
 
 import numpy as np
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 
 FT = 0.3048
 DEG = math.pi / 180.0

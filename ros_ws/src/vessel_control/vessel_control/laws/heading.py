@@ -13,7 +13,7 @@ Angles in rad, rudder in the ROS sign (positive turns the bow to starboard).
 """
 import math
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 
 from .nomoto import Nomoto, pid_gains
 

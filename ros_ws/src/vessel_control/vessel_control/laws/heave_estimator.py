@@ -14,7 +14,8 @@ import math
 
 import numpy as np
 
-from vessel_sim.models.base import GRAVITY, ParameterError, rotation_ned_from_body
+from vessel_sim.models.equations import GRAVITY, rotation_ned_from_body
+from vessel_sim.parameters import ParameterError
 
 
 class HeaveEstimator:

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vessel_sim.models.base import GRAVITY, ParameterError
+from vessel_sim.models.equations import GRAVITY
+from vessel_sim.parameters import ParameterError
 
 _COEFS = ('Zwdot', 'Zqdot', 'Mwdot', 'Mqdot', 'Zw', 'Zq', 'Mw', 'Mq', 'Zds', 'Zdb', 'Mds', 'Mdb')
 ZQ_VARIANTS = ('corrected', 'thesis')

@@ -21,7 +21,7 @@ import math
 import numpy as np
 from scipy.linalg import solve_continuous_are
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 
 from .heave_pitch_model import heave_pitch_model
 

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vessel_sim.models.base import rotation_ned_from_body, wrap_angle
+from vessel_sim.models.equations import rotation_ned_from_body, wrap_angle
 
 
 def gains_for_rate(a):

@@ -36,7 +36,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 
 from .heave_pitch_model import heave_pitch_model
 

@@ -7,7 +7,7 @@ Fairwater planes and rudder stay at zero.
 """
 import math
 
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 
 VARIANTS = ('overshoot', 'zigzag')
 

@@ -13,7 +13,7 @@ import yaml
 from vessel_sim.config import load_vessel_config
 from vessel_sim.environment.world import Environment
 from vessel_sim.manoeuvres import ZigZag, run
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 from vessel_sim.models.ship import ShipModel
 
 from ..laws.nomoto import identify

@@ -19,7 +19,7 @@ import re
 import numpy as np
 import yaml
 
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 
 _DIST = re.compile(r'^\s*(uniform|normal|choice)\s*\((.*)\)\s*$')
 SPEC_KEYS = {'scenario', 'seeds', 'grid', 'random', 'set', 'library', 'case_timeout',

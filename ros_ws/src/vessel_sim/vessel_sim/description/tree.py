@@ -16,7 +16,8 @@ links, so that the URDF's links and the TF frames are equal by construction (no 
 import math
 
 from .. import frames, registry
-from ..models.base import ParameterError, rotation_ned_from_body
+from ..models.equations import rotation_ned_from_body
+from ..parameters import ParameterError
 from .parts import Link, Visual, flu
 
 WORLD_FRAME = 'world'

@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 
 SPECTRA = ('ittc', 'pierson_moskowitz', 'jonswap')
 
@@ -45,7 +45,7 @@ class WaveField:
         travel = direction_from + math.pi
         self.cos_dir, self.sin_dir = math.cos(travel), math.sin(travel)
         self.velocity_amplitude = self.amplitude * self.omega
-        # the sea as the compiled models take it (sample_points)
+        # the sea as the compiled models take it (kernels.sample_points)
         self.terms = (self.amplitude, self.omega, self.phase, self.wavenumber,
                       self.velocity_amplitude, self.cos_dir, self.sin_dir)
 
@@ -74,35 +74,6 @@ class WaveField:
     def variance(self):
         """Variance of the elevation record [m^2] (sum of a^2 / 2)."""
         return float(np.sum(self.amplitude ** 2) / 2.0)
-
-
-def sample_points(t, north, east, depth, velocity, amplitude, omega, phase, wavenumber,
-                  velocity_amplitude, cos_dir, sin_dir):
-    """Elevation eta [m, up] and (if `velocity`) the NED orbital velocity [m/s] at points given
-    as 1-D arrays (depth below the calm surface, held at 0 above it): eta = sum a_j cos(chi_j),
-    horizontal velocity sum a_j w_j e^(-k_j d) cos(chi_j) along the travel direction, upward
-    sum a_j w_j e^(-k_j d) sin(chi_j), chi_j = k_j x - w_j t + phase_j, x the distance along
-    the travel direction. Plain Python, compiled for the models (models/jit.py)."""
-    n = north.shape[0]
-    eta = np.zeros(n)
-    vel = np.zeros((n, 3))
-    for i in range(n):
-        along = north[i] * cos_dir + east[i] * sin_dir
-        d = max(depth[i], 0.0)
-        elevation, horizontal, up = 0.0, 0.0, 0.0
-        for j in range(amplitude.shape[0]):
-            chi = wavenumber[j] * along - (omega[j] * t - phase[j])
-            c = math.cos(chi)
-            elevation += amplitude[j] * c
-            if velocity:
-                decay = math.exp(-wavenumber[j] * d) * velocity_amplitude[j]
-                horizontal += decay * c
-                up += decay * math.sin(chi)
-        eta[i] = elevation
-        vel[i, 0] = horizontal * cos_dir
-        vel[i, 1] = horizontal * sin_dir
-        vel[i, 2] = -up
-    return eta, vel
 
 
 def spectrum_density(kind, omega, significant_height, peak_period=None, gamma=3.3):

@@ -14,8 +14,9 @@ import math
 
 import numpy as np
 
-from ..models.base import GRAVITY, ParameterError
-from ..param_reader import ParamReader
+from ..models.equations import GRAVITY
+from ..parameters import ParameterError, ParamReader
+from .kernels import current_ned_at
 
 ATMOSPHERIC_PRESSURE = 101325.0  # Pa
 
@@ -93,16 +94,6 @@ class Environment:
     def pressure(self, depth):
         """Absolute hydrostatic pressure at a depth [Pa]."""
         return self.atmospheric_pressure + self.water_density * self.gravity * max(depth, 0.0)
-
-
-def current_ned_at(t, terms):
-    """The current [m/s, NED] at time t from Environment.current_terms = (speed, amplitude,
-    period, phase, cos(direction), sin(direction)): horizontal, its speed varying as
-    speed + amplitude sin(2 pi t / period + phase). Plain Python, also compiled (models/jit.py)."""
-    speed, amplitude, period, phase, cos_dir, sin_dir = terms
-    if amplitude > 0.0:
-        speed += amplitude * math.sin(2.0 * math.pi * t / period + phase)
-    return np.array((speed * cos_dir, speed * sin_dir, 0.0))
 
 
 def _wall(p):

@@ -24,7 +24,7 @@ import numpy as np
 
 from ..config import load_vessel_config
 from ..environment.world import Environment
-from ..models.base import rotation_ned_from_body
+from ..models.equations import rotation_ned_from_body
 from ..models.hydrofoil import HydrofoilModel
 
 FLAP_FIELDS = ('forward', 'aft_mid', 'aft_port', 'aft_starboard')

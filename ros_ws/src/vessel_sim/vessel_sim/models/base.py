@@ -1,4 +1,4 @@
-"""The interface every vessel model implements, and the helpers they share.
+"""The interface every vessel model implements (the equations they share: models/equations.py).
 
 No ROS imports here: models are plain Python so they can run as a library (batch and Monte Carlo
 runs) and be unit-tested without a ROS graph.
@@ -8,20 +8,11 @@ Euler angles; x[6:12] = nu = [u, v, w, p, q, r] body FRD velocities relative to 
 model-specific states (actuator positions, shaft speeds, tank contents...). Degrees of freedom a
 model does not have keep zero derivatives.
 """
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
-GRAVITY = 9.80665  # m/s^2, standard gravity
-
-
-class ParameterError(ValueError):
-    """An invalid parameter: the message names the parameter, its value and the allowed range."""
-
-    def __init__(self, name, value, allowed):
-        self.name, self.value, self.allowed = name, value, allowed
-        super().__init__(f"invalid parameter '{name}' = {value!r}: allowed {allowed}")
+from ..parameters import ParameterError, ParamReader
 
 
 @dataclass
@@ -47,41 +38,6 @@ class Truth:
     extra: dict = field(default_factory=dict)  # model-specific (e.g. hydrofoil sensor height)
 
 
-def rotation_ned_from_body(roll, pitch, yaw):
-    """R such that v_ned = R @ v_body (ZYX Euler angles, docs/frames-and-units.md#model-frames)."""
-    cr, sr = math.cos(roll), math.sin(roll)
-    cp, sp = math.cos(pitch), math.sin(pitch)
-    cy, sy = math.cos(yaw), math.sin(yaw)
-    return np.array((   # rows as tuples: nested lists take numba seconds to compile
-        (cy * cp, -sy * cr + cy * sp * sr, sy * sr + cy * cr * sp),
-        (sy * cp, cy * cr + sr * sp * sy, -cy * sr + sp * sy * cr),
-        (-sp, cp * sr, cp * cr),
-    ))
-
-
-def euler_rate_matrix(roll, pitch):
-    """T such that d(roll, pitch, yaw)/dt = T @ (p, q, r); singular at pitch = +-90 deg."""
-    cr, sr = math.cos(roll), math.sin(roll)
-    cp, tp = math.cos(pitch), math.tan(pitch)
-    return np.array((
-        (1.0, sr * tp, cr * tp),
-        (0.0, cr, -sr),
-        (0.0, sr / cp, cr / cp),
-    ))
-
-
-def wrap_angle(a):
-    """Wrap to (-pi, pi]."""
-    return -((-a + np.pi) % (2.0 * np.pi) - np.pi)
-
-
-def first_order_rate_limited(position, command, time_constant, rate_limit):
-    """Derivative of an actuator following `command` with a first-order lag and a rate limit
-    (floats)."""
-    rate = (command - position) / time_constant if time_constant > 0 else 0.0
-    return min(max(rate, -rate_limit), rate_limit)
-
-
 class VesselModel:
     """Base class. Subclasses set `name`, `default_dt`, `command_fields`, `extra_state_names` and
     implement `derivatives`; they may override `initial_state`, `actuator_state`, `events`."""
@@ -96,16 +52,8 @@ class VesselModel:
 
     # ---- parameters -------------------------------------------------------------------------
     def param(self, key, low=None, high=None, low_open=False):
-        """Fetch a required numeric parameter and check it against its allowed range."""
-        if key not in self.params:
-            raise ParameterError(key, None, 'a number (missing)')
-        value = self.params[key]
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
-            raise ParameterError(key, value, _range_text(low, high, low_open))
-        if (low is not None and (value < low or (low_open and value == low))) or \
-                (high is not None and value > high):
-            raise ParameterError(key, value, _range_text(low, high, low_open))
-        return float(value)
+        """A required number in [low, high] (open at low on request): ParamReader.number."""
+        return ParamReader(self.params).number(key, None, low, high, low_open=low_open)
 
     # ---- state ------------------------------------------------------------------------------
     @property
@@ -129,6 +77,11 @@ class VesselModel:
 
     def default_command(self):
         return {k: np.full(f.size, f.default) for k, f in self.command_fields.items()}
+
+    def initial_command(self, x):
+        """The command in force from the initial state x until a first command arrives: the
+        defaults unless a model holds some of its initial state (e.g. the ship's steam)."""
+        return self.default_command()
 
     def safe_command(self, cmd):
         """Values the plant applies when a command topic goes stale (`command_timeout`), given
@@ -179,23 +132,14 @@ class VesselModel:
         """Model-specific ground truth (Truth.extra) at state x with derivative xdot."""
         return {}
 
-    def actuator_state(self, x, cmd):
-        """Dict of vessel_msgs/ActuatorState fields (SI, ROS sign convention)."""
+    def actuator_state(self, t, x, cmd, env):
+        """Dict of vessel_msgs/ActuatorState fields (SI, ROS sign convention) at time t, state x,
+        under `cmd` in `env`."""
         return {}
 
     def events(self, t, x, env):
         """List of (level, name, message) for conditions to report on /diagnostics."""
         return []
-
-
-def _range_text(low, high, low_open):
-    if low is not None and high is not None:
-        return f"[{low}, {high}]"
-    if low is not None:
-        return f"> {low}" if low_open else f">= {low}"
-    if high is not None:
-        return f"<= {high}"
-    return 'a finite number'
 
 
 def rk4_step(model, t, x, cmd, env, dt):

@@ -25,7 +25,8 @@ from collections import namedtuple
 import numpy as np
 from numba.extending import register_jitable
 
-from .base import CommandField, VesselModel, first_order_rate_limited, rotation_ned_from_body
+from .base import CommandField, VesselModel
+from .equations import first_order_rate_limited, rotation_ned_from_body
 from .jit import njit, wave_points
 from .products import dot3, kinematics
 
@@ -141,7 +142,7 @@ class HydrofoilModel(VesselModel):
         return {'foil_submergence': self.submergence(t, x, env), 'wave_elevation_cg': wave_cg,
                 'angular_acceleration': xdot[9:12]}
 
-    def actuator_state(self, x, cmd):
+    def actuator_state(self, t, x, cmd, env):
         f = self.flap_angles(x, cmd)
         return {'flaps': {'forward': f[0], 'aft_mid': f[1], 'aft_port': f[2],
                           'aft_starboard': f[3]}}

@@ -5,53 +5,35 @@ Simulation.step costs 8-14 us instead of the 85-300 us of numpy on arrays of 16 
 (scalar Python would not reach 5x: the interpreter's cost per operation stays); their small
 matrix products are written out (models/products.py), as BLAS calls cost more than the
 arithmetic. Only this module and the model modules import numba (about 0.25 s per process with
-a warm cache; the sensors' noise through models/products.py); controllers import `models.base`,
-which does not.
+a warm cache; the sensors' noise through models/products.py); controllers import
+`models.equations` and `parameters`, which do not.
 
-Compiled code is cached on disk (numba's `cache=True`), in this order:
+Compiled code is cached on disk (numba's `cache=True`), in the first of these directories that is
+writable, chosen when a function is first cached (the locators below; nothing is set at import):
 - `NUMBA_CACHE_DIR` if the environment sets it;
-- `__pycache__` beside the source files (the default; gitignored), when writable;
-- otherwise (a read-only install) NUMBA_CACHE_DIR is set here, before numba is imported, to
-  `$XDG_CACHE_HOME/vessel_sim/numba` (default `~/.cache/vessel_sim/numba`), or to a directory in
-  the system temporary directory when the home directory is not writable either. Without this,
-  numba raises "no locator available" when it finds no writable cache directory.
+- `__pycache__` beside the source files (the default; gitignored);
+- otherwise (a read-only install) `$XDG_CACHE_HOME/vessel_sim/numba` (default
+  `~/.cache/vessel_sim/numba`), or a directory in the system temporary directory when the home
+  directory is not writable either. Without these, numba raises "no locator available" when it
+  finds no writable cache directory.
 numba's own check only compares the source file of the function it compiled; a change in a helper
 in another file would leave a stale compiled caller. The stamp used here is a hash of every file
 of the `models` and `environment` packages, so any change there recompiles everything once.
-`scripts/setup` compiles the kernels after each build (`warm()`), so runs start warm.
+`scripts/setup` compiles the kernels after each build (models/warm.py), so runs start warm.
 """
 import glob
 import hashlib
 import os
 import tempfile
 
-_HERE = os.path.dirname(os.path.abspath(__file__))
-_PACKAGE = os.path.dirname(_HERE)
+import numba
+from numba.core import caching
+from numba.extending import register_jitable
 
+from ..environment import kernels
+from . import equations
 
-def _writable(path):
-    try:
-        os.makedirs(path, exist_ok=True)
-        tempfile.TemporaryFile(dir=path).close()
-        return True
-    except OSError:
-        return False
-
-
-if 'NUMBA_CACHE_DIR' not in os.environ and not _writable(os.path.join(_HERE, '__pycache__')):
-    _user = os.environ.get('XDG_CACHE_HOME') or os.path.join(os.path.expanduser('~'), '.cache')
-    for _dir in (os.path.join(_user, 'vessel_sim', 'numba'),
-                 os.path.join(tempfile.gettempdir(), f'vessel_sim-numba-{os.getuid()}')):
-        if _writable(_dir):
-            os.environ['NUMBA_CACHE_DIR'] = _dir
-            break
-
-import numba  # noqa: E402  (after the cache directory is chosen)
-from numba.core import caching  # noqa: E402
-from numba.extending import register_jitable  # noqa: E402
-
-from ..environment import waves, world  # noqa: E402
-from . import base  # noqa: E402
+_PACKAGE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 _digest = None
 
@@ -82,12 +64,33 @@ class _InTree(_PackageStamp, caching.InTreeCacheLocator):
     pass
 
 
-class _UserWide(_PackageStamp, caching.UserWideCacheLocator):
-    pass
+class _UnderDirectory(_PackageStamp, caching.UserWideCacheLocator):
+    """A cache under `directory()`, laid out as numba lays out NUMBA_CACHE_DIR."""
+
+    @staticmethod
+    def directory():
+        raise NotImplementedError
+
+    def __init__(self, py_func, py_file):
+        super().__init__(py_func, py_file)
+        self._cache_path = os.path.join(self.directory(), self.get_suitable_cache_subpath(py_file))
+
+
+class _UserCache(_UnderDirectory):
+    @staticmethod
+    def directory():
+        user = os.environ.get('XDG_CACHE_HOME') or os.path.join(os.path.expanduser('~'), '.cache')
+        return os.path.join(user, 'vessel_sim', 'numba')
+
+
+class _TemporaryCache(_UnderDirectory):
+    @staticmethod
+    def directory():
+        return os.path.join(tempfile.gettempdir(), f'vessel_sim-numba-{os.getuid()}')
 
 
 class _CacheImpl(caching.CompileResultCacheImpl):
-    _locator_classes = [_UserProvided, _InTree, _UserWide]
+    _locator_classes = [_UserProvided, _InTree, _UserCache, _TemporaryCache]
 
 
 class _Cache(caching.FunctionCache):
@@ -106,25 +109,7 @@ def njit(fn):
 # Shared helpers, plain Python functions that compiled code may call too (one implementation
 # each; Python callers keep calling them directly). The waves also get a compiled entry point
 # for Python callers (WaveField), whose loops would be slow in Python.
-for _helper in (base.rotation_ned_from_body, base.euler_rate_matrix,
-                base.first_order_rate_limited, world.current_ned_at, waves.sample_points):
+for _helper in (equations.rotation_ned_from_body, equations.euler_rate_matrix,
+                equations.first_order_rate_limited, kernels.current_ned_at):
     register_jitable(_helper)
-wave_points = njit(waves.sample_points)
-
-
-def warm():
-    """Compile (or load) every model's kernels, on the paths a run takes: scripts/setup runs
-    this after a build."""
-    from ..simulation import Simulation
-    for path in glob.glob(os.path.join(_PACKAGE, '*', '__pycache__', '*.nb[ci]')):
-        os.remove(path)          # entries of functions since changed or moved
-    from ..registry import vessels
-    for vessel, manifest in vessels().items():     # each in its manifest's warm-up conditions
-        sim = Simulation.from_config(vessel, initial=manifest.warm.get('initial'),
-                                     environment=manifest.warm.get('environment'))
-        for _ in range(2):
-            sim.sample_sensors()
-            sim.step()
-        sim.model.derivatives(sim.t, sim.x, sim.cmd, sim.env)
-        sim.model.actuator_state(sim.x, sim.cmd)
-        sim.model.events(sim.t, sim.x, sim.env)
+wave_points = njit(kernels.sample_points)

@@ -23,8 +23,8 @@ from llvmlite import ir
 from numba import types
 from numba.extending import intrinsic, register_jitable
 
-from ..environment.world import current_ned_at
-from .base import euler_rate_matrix, rotation_ned_from_body
+from ..environment.kernels import current_ned_at
+from .equations import euler_rate_matrix, rotation_ned_from_body
 from .jit import njit   # which also registers those three for compiled code
 
 

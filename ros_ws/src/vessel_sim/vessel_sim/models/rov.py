@@ -56,9 +56,10 @@ from collections import namedtuple
 
 import numpy as np
 
-from ..environment.world import current_ned_at
-from ..param_reader import ParamReader
-from .base import GRAVITY, CommandField, ParameterError, VesselModel, rotation_ned_from_body
+from ..environment.kernels import current_ned_at
+from ..parameters import ParameterError, ParamReader
+from .base import CommandField, VesselModel
+from .equations import GRAVITY, rotation_ned_from_body
 from .jit import njit
 from .products import dot3, kinematics, mat3t_vec, mat4_vec
 from .thrusters import ThrusterSet
@@ -83,7 +84,6 @@ RovParams = namedtuple('RovParams', (
 # (tests/test_rov_tether.py).
 _TETHER_NODES, _TETHER_WEIGHTS = np.polynomial.legendre.leggauss(8)
 _TETHER_NODES, _TETHER_WEIGHTS = 0.5 * (_TETHER_NODES + 1.0), 0.5 * _TETHER_WEIGHTS
-_STILL = (0.0, 0.0, 1.0, 0.0, 1.0, 0.0)     # Environment.current_terms of still water
 # RovParams fields of one value per thruster (the RovModel attributes of the same names)
 _PER_THRUSTER = ('kt_per_rho', 'ka_per_rho', 'reverse_thrust_ratio', 'dead_band', 'thrust_min',
                  'thrust_max', 'motor_kv', 'motor_kq', 'speed_loop_gain', 'drive_voltage_max')
@@ -124,7 +124,6 @@ class RovModel(VesselModel):
                                p('tether_surface_east', -1e6, 1e6))
 
         self._weight = self.mass_in_air * GRAVITY
-        self._last_t, self._last_env = 0.0, None
         self.kernel_params = tuple(RovParams(
             drag=tuple(v for axis in self.drag for v in axis),
             damping=self.damping_roll + self.damping_pitch,
@@ -179,27 +178,15 @@ class RovModel(VesselModel):
 
     # ---- dynamics ---------------------------------------------------------------------------
     def kernel_args(self, cmd, env):
-        self._last_env = env
         return (self.kernel_params, np.asarray(cmd['thrusters'], dtype=float),
                 env.water_density, env.current_terms)
 
-    def derivatives(self, t, x, cmd, env):
-        self._last_t = t
-        return super().derivatives(t, x, cmd, env)
-
-    def step(self, t, x, cmd, env, dt):
-        self._last_t = t + dt
-        return super().step(t, x, cmd, env, dt)
-
     # ---- outputs ----------------------------------------------------------------------------
-    def actuator_state(self, x, cmd):
-        """Thrusts produced at state x; the water velocity uses the environment and time of the
-        latest derivatives call (the plant integrates before it publishes)."""
+    def actuator_state(self, t, x, cmd, env):
+        """Thrusts produced at state x, time t, in the water of `env`."""
         x = np.asarray(x, dtype=float)
-        env = self._last_env
-        rho, current = (1025.0, _STILL) if env is None else (env.water_density,
-                                                             env.current_terms)
-        thrust = produced_thrusts(self.kernel_params, x, rho, float(self._last_t), current)
+        thrust = produced_thrusts(self.kernel_params, x, env.water_density, float(t),
+                                  env.current_terms)
         demand = np.asarray(cmd['thrusters'], dtype=float).tolist()
         return {
             'thruster_names': list(self.thruster_names),

@@ -15,8 +15,9 @@ from collections import namedtuple
 
 import numpy as np
 
-from ..environment.world import current_ned_at
-from .base import CommandField, ParameterError, VesselModel
+from ..environment.kernels import current_ned_at
+from .base import CommandField, VesselModel
+from ..parameters import ParameterError
 from .jit import njit
 from .propeller_4q import FourQuadrantPropeller, thrust_torque
 from .ship_parts import make_rudder_section, make_windage, section_coefficients, \
@@ -199,16 +200,15 @@ class ShipModel(VesselModel):
 
     def initial_state(self, initial=None):
         """As the base class; with a speed u and neither shaft_speed nor steam given, the
-        engine starts trimmed for a straight calm-water run at u, and the default engine order
-        (used before any command) is that steam fraction."""
+        engine starts trimmed for a straight calm-water run at u."""
         initial = dict(initial or {})
         if 'u' in initial and 'shaft_speed' not in initial and 'steam' not in initial:
             initial['shaft_speed'], initial['steam'] = self.steady_state(float(initial['u']))
-        x = super().initial_state(initial)
-        # Until a first engine order arrives, the engine holds the steam it starts with.
-        self.command_fields = dict(type(self).command_fields)
-        self.command_fields['engine_order'] = CommandField(1, -1.0, 1.0, default=float(x[14]))
-        return x
+        return super().initial_state(initial)
+
+    def initial_command(self, x):
+        """Until a first engine order arrives, the engine holds the steam it starts with."""
+        return dict(self.default_command(), engine_order=np.array([float(x[14])]))
 
     def loads(self, t, x, env):
         """Named force components and shaft quantities at a state (for tests and plots)."""
@@ -231,7 +231,7 @@ class ShipModel(VesselModel):
     def truth_extra(self, t, x, xdot, env):
         return {'rudder': _report_from_ros(x[12]), 'shaft_speed': x[15]}
 
-    def actuator_state(self, x, cmd):
+    def actuator_state(self, t, x, cmd, env):
         thrust, _, _ = self.propeller(x[6], x[15] / TWO_PI)
         return {'surfaces': {'rudder': _report_from_ros(float(x[12]))},
                 'shaft_speed': float(x[15]), 'engine_order': float(x[14]),

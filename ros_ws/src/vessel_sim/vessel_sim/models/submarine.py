@@ -21,9 +21,10 @@ from collections import namedtuple
 
 import numpy as np
 
-from ..environment.world import current_ned_at
-from .base import GRAVITY, CommandField, ParameterError, VesselModel, first_order_rate_limited, \
-    rotation_ned_from_body
+from ..environment.kernels import current_ned_at
+from .base import CommandField, VesselModel
+from .equations import GRAVITY, first_order_rate_limited, rotation_ned_from_body
+from ..parameters import ParameterError
 from .jit import njit
 from .products import kinematics
 
@@ -226,7 +227,7 @@ class SubmarineModel(VesselModel):
         return flows
 
     # ---- outputs ----------------------------------------------------------------------------
-    def actuator_state(self, x, cmd):
+    def actuator_state(self, t, x, cmd, env):
         flows = self.tank_flows(cmd)
         return {
             'surfaces': {'stern_planes': float(x[12]), 'fairwater_planes': float(x[13]),

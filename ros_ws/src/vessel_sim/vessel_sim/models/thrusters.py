@@ -21,8 +21,7 @@ the others, and `configuration` is B reduced to them, the matrix an allocator in
 """
 import numpy as np
 
-from ..param_reader import ParamReader
-from .base import ParameterError
+from ..parameters import ParameterError, ParamReader
 
 AXES = ('X', 'Y', 'Z', 'K', 'M', 'N')                               # rows of `wrench_matrix`
 AXIS_NAMES = ('surge', 'sway', 'heave', 'roll', 'pitch', 'yaw')     # the motion each row drives

@@ -1,7 +1,7 @@
 """ROS plumbing shared by every node of the emulator (plant, participants, tools).
 
 - `NodeParams`: the node's ROS parameters read through the project's one validator
-  (vessel_sim/param_reader.py); a bad value ends the process with one line naming it.
+  (vessel_sim/parameters.py); a bad value ends the process with one line naming it.
 - `make_executor`: rclpy's EventsExecutor where rclpy has it (>= 7.1.4), else the standard one.
 - `run_nodes`: spin nodes, turning ParameterError and Ctrl-C into a clean one-line exit.
 - QoS profiles of the graph.
@@ -20,8 +20,7 @@ from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from ..dds import use_project_profile
-from ..models.base import ParameterError
-from ..param_reader import ParamReader
+from ..parameters import ParameterError, ParamReader
 
 # Sensors, states and commands: reliable with a deep history, so that a lockstep plant that
 # outruns a loaded recorder for a moment loses no sample.

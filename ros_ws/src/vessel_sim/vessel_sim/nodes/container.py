@@ -13,7 +13,7 @@ each participant's parameters are in its own section (`/rov1/station_keeping: ..
 from rclpy.node import Node
 from rclpy.time_source import TimeSource
 
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from ..registry import law_class
 from .common import NodeParams, run_node, spin_until_shutdown
 from .participant import Participant

@@ -33,7 +33,7 @@ from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from ..runtime import convert
 from ..runtime.bus import type_name
 from ..runtime.diagnostics import WARN

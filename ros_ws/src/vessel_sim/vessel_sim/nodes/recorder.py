@@ -38,7 +38,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from ..bag.msgdefs import DefinitionNotFound, full_definition, stamp_reader
 from ..bag.qos import from_rclpy
 from ..bag.writer import CHUNK_SIZE, BagError, BagWriter
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from .common import LOCKSTEP_TOPIC, NodeParams, run_node
 from .static_participant import StaticParticipant
 

@@ -22,7 +22,7 @@ from tf2_msgs.msg import TFMessage
 from vessel_msgs.msg import ActuatorState, VesselState
 
 from .. import frames
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from ..sensors import measurements as m
 from .cdr import encoder
 from .messages import Encoded

@@ -38,7 +38,7 @@ from sensor_msgs.msg import Imu
 
 from .. import registry
 from ..config import load_vessel_config
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 
 from .diagnostics import WARN, Diagnostics
 from .orientation import Orientation

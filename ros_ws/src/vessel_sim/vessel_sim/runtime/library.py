@@ -19,7 +19,7 @@ import time
 from rosgraph_msgs.msg import Clock
 
 from ..bag.writer import BagWriter
-from ..param_reader import ParamReader
+from ..parameters import ParamReader
 from ..registry import law_class
 from ..scenario import namespace, node_name, node_parameters, topic_name, vessel_parameters
 from . import convert

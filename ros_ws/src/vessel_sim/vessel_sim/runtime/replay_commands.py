@@ -9,7 +9,7 @@ from ..bag.reader import Bag, BagReadError
 from ..bag.redrive import CommandFeed
 from ..bag.series import Decoder
 from ..bag.stamps import cdr_stamp_ns
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from .law import Law
 from .messages import Encoded
 from .vessel import COMMAND_TOPICS

@@ -26,7 +26,7 @@ from ..config import set_dotted
 from ..description.tree import VesselFrames, check_frame
 from ..description.urdf import robot_description
 from .. import registry
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from ..simulation import Simulation
 from . import convert
 from .diagnostics import ERROR, OK, WARN, Diagnostics
@@ -252,7 +252,7 @@ class VesselPlant:
             emit(topic, convert.CONVERTERS[type(meas)][1](t_ns, frame, meas))
         if state_due:
             x, tree = sim.x, self.frames
-            actuators = sim.model.actuator_state(x, sim.cmd)
+            actuators = sim.model.actuator_state(sim.t, x, sim.cmd, sim.env)
             emit('odom', convert.odometry(t_ns, x, tree.odom, tree.tf_child))
             emit('state', convert.vessel_state(t_ns, self.kind, truth, truth.water_velocity, x,
                                                tree.odom_ned))

@@ -15,7 +15,7 @@ import numpy as np
 
 from .base import Sensor, cross
 from .measurements import WindMeasurement
-from ..models.base import rotation_ned_from_body, wrap_angle
+from ..models.equations import rotation_ned_from_body, wrap_angle
 
 
 class Anemometer(Sensor):

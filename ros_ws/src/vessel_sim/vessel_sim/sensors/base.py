@@ -18,8 +18,8 @@ import numpy as np
 
 from .noise import noise_from_config
 from .params import derive_rng
-from ..param_reader import ParamReader
-from ..models.base import ParameterError, rotation_ned_from_body
+from ..parameters import ParameterError, ParamReader
+from ..models.equations import rotation_ned_from_body
 
 FAULT_KINDS = ('dropout', 'freeze')
 

@@ -10,7 +10,7 @@ imu imu/data imu_link; pressure pressure pressure_link; dvl dvl dvl_link; range 
 (altitude altitude altimeter_link, forward range sonar_link, height height height_sensor_link);
 gnss gnss/fix gnss_link; anemometer weather/apparent_wind anemometer_link.
 """
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from ..registry import sensor_types
 from ..units import convert_tree
 

@@ -30,7 +30,7 @@ import math
 
 import numpy as np
 
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from ..models.products import lag_update
 
 NORMAL_BLOCK = 1024

@@ -1,4 +1,4 @@
-"""The per-sensor random generators (a sensor's entry is read with vessel_sim.param_reader)."""
+"""The per-sensor random generators (a sensor's entry is read with vessel_sim.parameters)."""
 import hashlib
 import numpy as np
 

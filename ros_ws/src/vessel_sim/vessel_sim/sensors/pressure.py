@@ -14,7 +14,7 @@ import math
 
 from .base import Sensor
 from .measurements import PressureMeasurement
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 
 
 class Pressure(Sensor):

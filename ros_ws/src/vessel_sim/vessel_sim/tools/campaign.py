@@ -19,7 +19,7 @@ import yaml
 
 from ..campaign import engine, report
 from ..campaign.spec import from_mapping, parse_assignments
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from ..scenario import scenarios_dir
 
 

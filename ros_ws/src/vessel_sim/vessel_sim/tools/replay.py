@@ -29,7 +29,7 @@ import yaml
 from ..bag.reader import Bag, BagReadError
 from ..bag.redrive import initial_from_state
 from ..bag.series import Decoder
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from ..runtime.replay_commands import recorded_commands
 from ..scenario import load_scenario, namespace, node_name, node_parameters, to_file
 from .compare import compare_bags, exceeded, print_report

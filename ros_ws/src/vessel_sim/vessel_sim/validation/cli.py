@@ -18,7 +18,7 @@ import sys
 import time
 
 from ..campaign.engine import git_commit, terminal_progress
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from . import report, runs as runs_mod
 from .judge import evaluate, settle
 from .statements import load_rows, runs_needed, selected, vessels

@@ -15,7 +15,7 @@ from ..config import load_vessel_config
 from ..environment.world import Environment
 from ..registry import model_class
 from ..units import to_si
-from .sources import natural_frequency, slowest_root, thrust_exponent
+from .figures import natural_frequency, slowest_root, thrust_exponent
 
 FT = 0.3048
 DEG = math.pi / 180.0

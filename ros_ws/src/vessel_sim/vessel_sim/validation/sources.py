@@ -18,6 +18,7 @@ import math
 import numpy as np
 
 from ..metrics.hydrofoil import response
+from .figures import natural_frequency, slowest_root, thrust_exponent
 
 DEG = math.pi / 180.0
 
@@ -117,17 +118,6 @@ def hydrofoil_thesis_roots(loop):
     return roots[np.abs(roots) > 1e-9]
 
 
-def natural_frequency(roots):
-    """sqrt of the product of the two slowest roots (a pair's natural frequency)."""
-    pair = roots[np.argsort(np.abs(roots))[:2]]
-    return float(math.sqrt(abs(np.real(pair[0] * pair[1]))))
-
-
-def slowest_root(roots):
-    """Real part of the slowest root [1/s]."""
-    return float(np.real(roots[np.argmin(np.abs(roots))]))
-
-
 # ---- ROV: the slides' thrust table ------------------------------------------------------------
 def rov_thrust_table(rows, axis):
     """{voltage: thrust in N (N m for yaw)} of the table, from the statement rows."""
@@ -135,13 +125,6 @@ def rov_thrust_table(rows, axis):
     prefix = f'rov.thrust_table.{axis}.'
     return {float(r['measure']['args']['voltage']): parse_value(r['expected'])[0]
             for r in rows if r['id'].startswith(prefix) and 'voltage' in r['measure']['args']}
-
-
-def thrust_exponent(table):
-    """n of thrust ~ voltage^n, least squares on the logarithms."""
-    v = np.log(np.array(sorted(table)))
-    t = np.log(np.array([table[k] for k in sorted(table)]))
-    return float(np.polyfit(v, t, 1)[0])
 
 
 def main():

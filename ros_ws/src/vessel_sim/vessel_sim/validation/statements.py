@@ -15,7 +15,7 @@ import re
 import yaml
 
 from .. import registry
-from ..models.base import ParameterError
+from ..parameters import ParameterError
 from ..units import to_si
 
 ROW_KEYS = {'id', 'statement', 'source', 'scenario', 'set', 'measure', 'expected', 'tolerance',

@@ -1,15 +1,23 @@
-"""Checked reading of a mapping of parameters: the one validator of the project.
+"""Parameters: the one error a bad value raises and the one validator that reads values.
 
-Every value read goes through `ParamReader`, so a bad value raises
-`ParameterError('<prefix>.<key>', value, allowed)`; keys nobody asked for are reported by
-`finish()` (a typo such as `dropuot` must not be silently ignored). Used for sensor entries,
-controller parameters in the library loop, and (nodes/common.py, `NodeParams`) ROS parameters.
+`ParameterError('<prefix>.<key>', value, allowed)` names the parameter, its value and the allowed
+range. Every value read goes through `ParamReader`, so a bad value raises it; keys nobody asked
+for are reported by `finish()` (a typo such as `dropuot` must not be silently ignored). Used for
+model parameters (VesselModel.param), the configuration and scenario files, the environment,
+sensor entries, controller parameters in the library loop, and (nodes/common.py, `NodeParams`)
+ROS parameters. No ROS import, no import of the rest of the package.
 """
 import math
 
 import numpy as np
 
-from .models.base import ParameterError
+
+class ParameterError(ValueError):
+    """An invalid parameter: the message names the parameter, its value and the allowed range."""
+
+    def __init__(self, name, value, allowed):
+        self.name, self.value, self.allowed = name, value, allowed
+        super().__init__(f"invalid parameter '{name}' = {value!r}: allowed {allowed}")
 
 
 class ParamReader:
