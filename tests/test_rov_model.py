@@ -309,3 +309,18 @@ def test_registered_under_rov():
     assert model_class('rov') is RovModel
     assert RovModel.default_dt == 0.01
     assert RovModel.command_fields['thrusters'].size == 4
+
+
+def test_actuator_state_reads_the_water_it_is_given_not_the_last_one_integrated():
+    model = RovModel(rov_params())
+    x = model.initial_state({'u': 0.5})
+    x[12:16] = 100.0                                     # shafts turning ahead
+    cmd = {'thrusters': np.full(4, 20.0)}
+    still = still_water()
+    ahead = Environment({'current': {'speed': 0.5, 'direction': 0.0}, 'seabed_depth': 15})
+    in_still = model.actuator_state(0.0, x, cmd, still)['thruster_thrust']
+    model.derivatives(0.0, x, cmd, ahead)                # no trace of this call is kept
+    assert model.actuator_state(0.0, x, cmd, still)['thruster_thrust'] == in_still
+    # moving with the current: no advance speed through the water, more thrust on F1, F2
+    with_current = model.actuator_state(0.0, x, cmd, ahead)['thruster_thrust']
+    assert with_current[0] > in_still[0] and with_current[1] > in_still[1]

@@ -158,3 +158,13 @@ def test_missing_parameter_and_unreachable_speed(model):
         ShipModel(p)
     with pytest.raises(ParameterError):
         model.steady_state(30 * KN)
+
+
+def test_the_engine_holds_its_initial_steam_until_an_order_arrives_and_the_model_is_unchanged(
+        model):
+    fields = dict(model.command_fields)
+    x = model.initial_state({'u': 12 * KN})
+    assert 0.0 < x[14] < 1.0
+    assert model.command_fields == fields and model.default_command()['engine_order'][0] == 0.0
+    cmd = model.initial_command(x)
+    assert cmd['engine_order'][0] == x[14] and cmd['rudder'][0] == 0.0
