@@ -1,11 +1,12 @@
 """Parameters: the one error a bad value raises and the one validator that reads values.
 
 `ParameterError('<prefix>.<key>', value, allowed)` names the parameter, its value and the allowed
-range. Every value read goes through `ParamReader`, so a bad value raises it; keys nobody asked
-for are reported by `finish()` (a typo such as `dropuot` must not be silently ignored). Used for
-model parameters (VesselModel.param), the configuration and scenario files, the environment,
-sensor entries, controller parameters in the library loop, and (nodes/common.py, `NodeParams`)
-ROS parameters. No ROS import, no import of the rest of the package.
+range. Values are read through `ParamReader`, so a bad one raises it; keys nobody asked for are
+reported by `finish()` (a typo such as `dropuot` must not be silently ignored). Used for the
+models' parameters (VesselModel.param), the environment and its waves, the scenario's world and
+vessel keys, sensor entries, command timelines, campaign specs, controller parameters in the
+library loop, and (nodes/common.py, `NodeParams`) ROS parameters. No ROS import and no import of
+the rest of the package, so every module may import it.
 """
 import math
 

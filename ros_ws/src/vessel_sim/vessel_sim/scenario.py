@@ -12,7 +12,7 @@ import os
 
 import yaml
 
-from .parameters import ParameterError
+from .parameters import ParameterError, ParamReader
 
 _SOURCE_SCENARIOS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                  'scenarios')
@@ -188,23 +188,19 @@ def _vessel(entry, path):
     for i, n in enumerate(v['nodes']):
         if not n.get('package') or not n.get('executable'):
             raise ParameterError(f'{prefix}nodes.{i}', n, 'a package and an executable')
+    reader = ParamReader(v, path)
     for key in ('dt', 'state_rate', 'command_timeout'):
-        value = v[key]
-        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))
-                                  or not value > 0):
-            raise ParameterError(prefix + key, value, '> 0')
+        if v[key] is not None:
+            reader.number(key, low=0.0, low_open=True)
     return v
 
 
 def _check_world(w):
+    p = ParamReader(w)
     for key in ('duration', 'control_rate', 'rate'):
-        v = w[key]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
-            raise ParameterError(key, v, '> 0')
-    if isinstance(w['seed'], bool) or not isinstance(w['seed'], int) or w['seed'] < 0:
-        raise ParameterError('seed', w['seed'], 'an integer >= 0')
-    if w['mode'] not in ('lockstep', 'realtime'):
-        raise ParameterError('mode', w['mode'], 'lockstep or realtime')
+        p.number(key, low=0.0, low_open=True)
+    p.integer('seed', None, low=0)
+    p.choice('mode', ('lockstep', 'realtime'), None)
     if not isinstance(w['environment'], dict):
         raise ParameterError('environment', w['environment'], 'a mapping')
 

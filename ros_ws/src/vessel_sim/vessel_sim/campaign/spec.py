@@ -19,7 +19,7 @@ import re
 import numpy as np
 import yaml
 
-from ..parameters import ParameterError
+from ..parameters import ParameterError, ParamReader
 
 _DIST = re.compile(r'^\s*(uniform|normal|choice)\s*\((.*)\)\s*$')
 SPEC_KEYS = {'scenario', 'seeds', 'grid', 'random', 'set', 'library', 'case_timeout',
@@ -154,9 +154,7 @@ def from_mapping(m, path='campaign'):
     if clash:
         key = sorted(clash)[0]
         raise ParameterError(key, None, 'a key given once (grid, random, set or seeds)')
-    timeout = m.get('case_timeout', 0.0)
-    if isinstance(timeout, bool) or not isinstance(timeout, (int, float)) or timeout < 0:
-        raise ParameterError('case_timeout', timeout, '>= 0 s (0: none)')
+    timeout = ParamReader(m).number('case_timeout', 0.0, low=0.0)    # [s], 0: none
     return Campaign(scenario=m['scenario'], seeds=parse_seeds(m.get('seeds', '1')),
                     grid=dict(grid), random={k: parse_distribution(k, v) for k, v in rand.items()},
                     sets=dict(sets), library=bool(m.get('library', False)),

@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-from ..parameters import ParameterError
+from ..parameters import ParamReader
 
 SPECTRA = ('ittc', 'pierson_moskowitz', 'jonswap')
 
@@ -95,56 +95,31 @@ def spectrum_density(kind, omega, significant_height, peak_period=None, gamma=3.
 
 def make_waves(config, seed, gravity):
     """A WaveField from a scenario's `waves:` mapping (see the module docstring)."""
-    cfg = dict(config)
-    kind = cfg.pop('type', 'regular')
-    direction = _number(cfg.pop('direction', 0.0), 'direction')
+    p = ParamReader(dict(config), 'environment.waves')
+    kind = p.choice('type', ('regular', 'irregular'), 'regular')
+    direction = p.number('direction', 0.0)
     if kind == 'regular':
-        height = _number(cfg.pop('height', None), 'height', low=0.0)
-        if 'wavelength' in cfg:
-            length = _number(cfg.pop('wavelength'), 'wavelength', low=0.0, low_open=True)
+        height = p.number('height', None, low=0.0)
+        if p.has('wavelength'):
+            length = p.number('wavelength', None, low=0.0, low_open=True)
             omega = math.sqrt(gravity * 2.0 * math.pi / length)
         else:
-            omega = 2.0 * math.pi / _number(cfg.pop('period', None), 'period', low=0.0,
-                                            low_open=True)
-        phase = _number(cfg.pop('phase', 0.0), 'phase')
-        _no_more(cfg)
+            omega = 2.0 * math.pi / p.number('period', None, low=0.0, low_open=True)
+        phase = p.number('phase', 0.0)
+        p.finish()
         return WaveField([height / 2.0], [omega], [phase], direction, gravity)
-    if kind != 'irregular':
-        raise ParameterError('environment.waves.type', kind, 'regular or irregular')
-    spectrum = cfg.pop('spectrum', 'ittc')
-    if spectrum not in SPECTRA:
-        raise ParameterError('environment.waves.spectrum', spectrum, ', '.join(SPECTRA))
-    hs = _number(cfg.pop('significant_height', None), 'significant_height', low=0.0,
-                 low_open=True)
+    spectrum = p.choice('spectrum', SPECTRA, 'ittc')
+    hs = p.number('significant_height', None, low=0.0, low_open=True)
     tp = None
     if spectrum != 'pierson_moskowitz':
-        tp = _number(cfg.pop('peak_period', None), 'peak_period', low=0.0, low_open=True)
-    gamma = _number(cfg.pop('gamma', 3.3), 'gamma', low=1.0) if spectrum == 'jonswap' else 3.3
-    n = cfg.pop('components', 200)
-    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
-        raise ParameterError('environment.waves.components', n, 'an integer >= 1')
-    w_min = _number(cfg.pop('omega_min', 0.3), 'omega_min', low=0.0, low_open=True)
-    w_max = _number(cfg.pop('omega_max', 3.0), 'omega_max', low=w_min, low_open=True)
-    _no_more(cfg)
+        tp = p.number('peak_period', None, low=0.0, low_open=True)
+    gamma = p.number('gamma', 3.3, low=1.0) if spectrum == 'jonswap' else 3.3
+    n = p.integer('components', 200, low=1)
+    w_min = p.number('omega_min', 0.3, low=0.0, low_open=True)
+    w_max = p.number('omega_max', 3.0, low=w_min, low_open=True)
+    p.finish()
     dw = (w_max - w_min) / n
     omega = w_min + (np.arange(n) + 0.5) * dw
     amplitude = np.sqrt(2.0 * spectrum_density(spectrum, omega, hs, tp, gamma) * dw)
     phase = np.random.default_rng(seed).uniform(0.0, 2.0 * math.pi, n)
     return WaveField(amplitude, omega, phase, direction, gravity)
-
-
-def _number(value, key, low=None, low_open=False):
-    name = 'environment.waves.' + key
-    if value is None:
-        raise ParameterError(name, None, 'a number (missing)')
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise ParameterError(name, value, 'a finite number')
-    if low is not None and (value < low or (low_open and value == low)):
-        raise ParameterError(name, value, f"> {low}" if low_open else f">= {low}")
-    return float(value)
-
-
-def _no_more(cfg):
-    if cfg:
-        raise ParameterError('environment.waves.' + sorted(cfg)[0], cfg[sorted(cfg)[0]],
-                             'not a waves setting')

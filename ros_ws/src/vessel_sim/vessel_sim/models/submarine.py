@@ -24,7 +24,7 @@ import numpy as np
 from ..environment.kernels import current_ned_at
 from .base import CommandField, VesselModel
 from .equations import GRAVITY, first_order_rate_limited, rotation_ned_from_body
-from ..parameters import ParameterError
+from ..parameters import ParameterError, ParamReader
 from .jit import njit
 from .products import kinematics
 
@@ -89,10 +89,11 @@ class SubmarineModel(VesselModel):
             cfg = self.params.get(s)
             if not isinstance(cfg, dict):
                 raise ParameterError(s, cfg, 'a mapping with limit, rate, time_constant')
+            surface = ParamReader(cfg, s)
             self.surface_limits[s] = (
-                _checked(cfg, s + '.limit', 0.0, math.pi / 2, low_open=True),
-                _checked(cfg, s + '.rate', 0.0, 10.0, low_open=True),
-                _checked(cfg, s + '.time_constant', 0.0, 10.0, low_open=True))
+                surface.number('limit', None, 0.0, math.pi / 2, low_open=True),
+                surface.number('rate', None, 0.0, 10.0, low_open=True),
+                surface.number('time_constant', None, 0.0, 10.0, low_open=True))
         self.design_speed = p('design_speed', 0.1, 30.0)
         self.eta_min_speed = p('eta_min_speed', 0.01, 5.0)
 
@@ -132,41 +133,33 @@ class SubmarineModel(VesselModel):
             raise ParameterError('coefficients.' + unknown[0], table[unknown[0]],
                                  'one of the appendix coefficients'
                                  ' (docs/submarine.md#hydrodynamic-coefficients)')
-        out = {}
-        for name in COEFFICIENTS:
-            value = table.get(name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) \
-                    or not math.isfinite(value) or abs(value) > 10.0:
-                raise ParameterError('coefficients.' + name, value, 'a finite number in [-10, 10]')
-            out[name] = float(value)
-        for name in ('Xudot', 'Yvdot', 'Zwdot', 'Kpdot', 'Mqdot', 'Nrdot'):
-            if out[name] > 0.0:   # added mass/inertia must add, or M can lose definiteness
-                raise ParameterError('coefficients.' + name, out[name], '<= 0')
-        return out
+        # added mass/inertia must add (<= 0), or M can lose definiteness
+        added = ('Xudot', 'Yvdot', 'Zwdot', 'Kpdot', 'Mqdot', 'Nrdot')
+        coefficients = ParamReader(table, 'coefficients')
+        return {name: coefficients.number(name, None, -10, 0 if name in added else 10)
+                for name in COEFFICIENTS}
 
     def _propulsion(self):
         prop = self.params.get('propulsion')
         if not isinstance(prop, dict):
             raise ParameterError('propulsion', prop, 'a mapping with breakpoints and sets')
-        breaks = prop.get('breakpoints')
+        breaks = ParamReader(prop, 'propulsion').vector('breakpoints', 3, None)
         sets = prop.get('sets')
-        if not isinstance(breaks, list) or len(breaks) != 3 or \
-                any(not isinstance(b, (int, float)) for b in breaks) or breaks != sorted(breaks):
-            raise ParameterError('propulsion.breakpoints', breaks,
+        if list(breaks) != sorted(breaks):
+            raise ParameterError('propulsion.breakpoints', breaks.tolist(),
                                  'three increasing numbers k1..k3')
         if not isinstance(sets, list) or len(sets) != 4 or any(
                 not isinstance(s, list) or len(s) != 3 or
                 any(not isinstance(v, (int, float)) or not math.isfinite(v) for v in s)
                 for s in sets):
             raise ParameterError('propulsion.sets', sets, 'four [a1, a2, a3] triples (a..d)')
-        return [float(b) for b in breaks], [tuple(float(v) for v in s) for s in sets]
+        return breaks.tolist(), [tuple(float(v) for v in s) for s in sets]
 
     def _tank_positions(self):
-        xs = self.params.get('tank_x_prime')
-        if not isinstance(xs, list) or len(xs) != 3 or \
-                any(not isinstance(v, (int, float)) or not -0.5 <= v <= 0.5 for v in xs):
-            raise ParameterError('tank_x_prime', xs, 'three numbers in [-0.5, 0.5] (x/l)')
-        return np.array(xs, dtype=float) * self.length
+        xs = ParamReader(self.params).vector('tank_x_prime', 3, None)
+        if np.any(np.abs(xs) > 0.5):
+            raise ParameterError('tank_x_prime', xs.tolist(), 'three numbers in [-0.5, 0.5] (x/l)')
+        return xs * self.length
 
     def _mass_matrix(self):
         c, hl, m = self.c, self.hl, self.mass
@@ -256,15 +249,6 @@ class SubmarineModel(VesselModel):
         xf, xa = self.tank_x[1], self.tank_x[2]
         w_f = moment / (xf - xa)
         return np.array([weight, w_f, -w_f]) / self.g
-
-
-def _checked(cfg, name, low, high, low_open=False):
-    key = name.split('.')[-1]
-    value = cfg.get(key)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) \
-            or value < low or value > high or (low_open and value == low):
-        raise ParameterError(name, value, f"({low}, {high}]" if low_open else f"[{low}, {high}]")
-    return float(value)
 
 
 # The parameters as the compiled equations take them (SI): c the primed coefficients

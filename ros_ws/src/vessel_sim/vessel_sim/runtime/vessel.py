@@ -26,7 +26,7 @@ from ..config import set_dotted
 from ..description.tree import VesselFrames, check_frame
 from ..description.urdf import robot_description
 from .. import registry
-from ..parameters import ParameterError
+from ..parameters import ParameterError, ParamReader
 from ..simulation import Simulation
 from . import convert
 from .diagnostics import ERROR, OK, WARN, Diagnostics
@@ -176,10 +176,8 @@ class VesselPlant:
         if not isinstance(items, list):
             raise ParameterError('command_timeline', items, 'a list of {t, topic, fields}')
         for i, item in enumerate(items):
-            topic = item.get('topic') if isinstance(item, dict) else None
-            if topic not in self.inbox.topics:
-                raise ParameterError(f'command_timeline.{i}.topic', topic,
-                                     'one of ' + ', '.join(self.inbox.topics))
+            entry = ParamReader(item, f'command_timeline.{i}')
+            topic = entry.choice('topic', self.inbox.topics, None)
             msg_type = COMMAND_TOPICS[topic][0]
             named = item.get('type')
             if named is not None and convert.message_type(named) is not msg_type:
@@ -187,9 +185,7 @@ class VesselPlant:
                                      f'the type of {topic}, {msg_type.__name__}')
             msg = convert.fill_message(msg_type(), item.get('fields') or {},
                                        f'command_timeline.{i}.fields.')
-            t = item.get('t', 0.0)
-            if isinstance(t, bool) or not isinstance(t, (int, float)) or not t >= 0.0:
-                raise ParameterError(f'command_timeline.{i}.t', t, '>= 0')
+            t = entry.number('t', 0.0, low=0.0)
             msg.header.stamp = convert.time_msg(int(round(t * 1e9)))
             self.receive(topic, msg, live=False)
 

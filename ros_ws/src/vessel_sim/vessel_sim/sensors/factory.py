@@ -10,15 +10,14 @@ imu imu/data imu_link; pressure pressure pressure_link; dvl dvl dvl_link; range 
 (altitude altitude altimeter_link, forward range sonar_link, height height height_sensor_link);
 gnss gnss/fix gnss_link; anemometer weather/apparent_wind anemometer_link.
 """
-from ..parameters import ParameterError
+from ..parameters import ParameterError, ParamReader
 from ..registry import sensor_types
 from ..units import convert_tree
 
 
 def make_sensors(config, seed):
     """dict name -> sensor from a `sensors` mapping (unit strings allowed) and a seed >= 0."""
-    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
-        raise ParameterError('seed', seed, 'an integer >= 0')
+    ParamReader({'seed': seed}).integer('seed', None, low=0)
     config = convert_tree(config or {})
     if not isinstance(config, dict):
         raise ParameterError('sensors', config, 'a mapping of sensor names to entries')
@@ -26,8 +25,6 @@ def make_sensors(config, seed):
     for name, entry in config.items():
         if not isinstance(entry, dict):
             raise ParameterError(f'sensors.{name}', entry, 'a mapping with a type')
-        kind = entry.get('type')
-        if kind not in types:
-            raise ParameterError(f'sensors.{name}.type', kind, 'one of ' + ', '.join(types))
+        kind = ParamReader(entry, f'sensors.{name}').choice('type', types, None)
         sensors[name] = types[kind](str(name), entry, seed)
     return sensors
