@@ -74,9 +74,7 @@ def summary_md(df, measures, parameters, title):
 
 
 def plots(df, measures, parameters, out_dir):
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    from ..plots.figure import subplots
     os.makedirs(out_dir, exist_ok=True)
     ok = df[df['status'] == 'ok']
     for m in measures:
@@ -85,16 +83,15 @@ def plots(df, measures, parameters, out_dir):
         v = ok[m].astype(float).dropna()
         if v.empty:
             continue
-        fig, ax = plt.subplots(figsize=(5, 3.5))
+        fig, ax = subplots(figsize=(5, 3.5))
         ax.hist(v, bins=min(30, max(5, len(v) // 3)))
         ax.set_xlabel(m)
         ax.set_ylabel('cases')
         fig.tight_layout()
         fig.savefig(os.path.join(out_dir, f'hist_{_safe(m)}.png'), dpi=90)
-        plt.close(fig)
         for p in parameters:
             x = ok[p]
-            fig, ax = plt.subplots(figsize=(5, 3.5))
+            fig, ax = subplots(figsize=(5, 3.5))
             if _numeric(x):
                 ax.plot(x.astype(float), ok[m].astype(float), 'o', ms=3)
             else:
@@ -107,7 +104,6 @@ def plots(df, measures, parameters, out_dir):
             ax.set_ylabel(m)
             fig.tight_layout()
             fig.savefig(os.path.join(out_dir, f'{_safe(m)}_vs_{_safe(p)}.png'), dpi=90)
-            plt.close(fig)
 
 
 def _safe(name):

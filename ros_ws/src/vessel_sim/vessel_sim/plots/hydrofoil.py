@@ -7,7 +7,7 @@ the vertical acceleration at the CG and the bow [g] and the foil submergences [f
 import numpy as np
 
 from ..metrics import hydrofoil as hm
-from .figure import plt, save
+from .figure import save, subplots
 
 FT = 0.3048
 G = 9.80665
@@ -15,7 +15,7 @@ G = 9.80665
 
 def response(series, scenario, out_dir):
     st = hm._state(series, scenario)
-    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    fig, axes = subplots(3, 1, figsize=(8, 9), sharex=True)
     _height(axes[0], series, scenario, st)
     _attitude(axes[1], st)
     _flaps(axes[2], series, scenario)
@@ -24,12 +24,12 @@ def response(series, scenario, out_dir):
 
 def seaway(series, scenario, out_dir):
     st = hm._state(series, scenario)
-    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    fig, axes = subplots(3, 1, figsize=(8, 9), sharex=True)
     _height(axes[0], series, scenario, st)
     _attitude(axes[1], st)
     _flaps(axes[2], series, scenario)
     first = _save(fig, out_dir, scenario, 'response')
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
+    fig, axes = subplots(2, 1, figsize=(8, 6.5), sharex=True)
     for arm, label in ((0.0, 'CG'), (hm.BOW_ARM, 'bow (68 ft fwd)')):
         a = hm.vertical_acceleration(st['t'], st['euler'], st['velocity'], st['rates'],
                                      np.array([arm, 0.0, 0.0]))

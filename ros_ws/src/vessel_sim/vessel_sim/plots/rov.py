@@ -1,8 +1,9 @@
 """ROV station-keeping plots: track, true errors, thrusts (matplotlib, no ROS)."""
 import numpy as np
+from matplotlib.patches import Circle
 
 from ..metrics.rov import heading_from_odom, setpoint_from_scenario
-from .figure import plt, save
+from .figure import save, subplots
 
 
 def station_keeping(series, scenario, out_dir):
@@ -13,10 +14,10 @@ def station_keeping(series, scenario, out_dir):
     e, n, u = (odom[f'pose.pose.position.{k}'] for k in 'xyz')
     paths = []
 
-    fig, ax = plt.subplots(figsize=(6, 6))
+    fig, ax = subplots(figsize=(6, 6))
     ax.plot(e - east0, n - north0, lw=1.0, label='true track (odom)')
     ax.plot(0, 0, 'r+', ms=14, label='setpoint')
-    ax.add_patch(plt.Circle((0, 0), 0.5, fill=False, ls='--', color='grey', label='0.5 m'))
+    ax.add_patch(Circle((0, 0), 0.5, fill=False, ls='--', color='grey', label='0.5 m'))
     ax.set_xlabel('east offset [m]')
     ax.set_ylabel('north offset [m]')
     ax.set_aspect('equal', adjustable='datalim')
@@ -26,7 +27,7 @@ def station_keeping(series, scenario, out_dir):
     paths.append(save(fig, out_dir, 'track.png'))
 
     hdg_err = np.degrees((heading_from_odom(odom) - heading0 + np.pi) % (2 * np.pi) - np.pi)
-    fig, axes = plt.subplots(3, 1, figsize=(9, 7), sharex=True)
+    fig, axes = subplots(3, 1, figsize=(9, 7), sharex=True)
     axes[0].plot(t, n - north0, label='north')
     axes[0].plot(t, e - east0, label='east')
     axes[0].set_ylabel('horizontal error [m]')
@@ -44,7 +45,7 @@ def station_keeping(series, scenario, out_dir):
 
     act = series.get(f'{ns}/actuators')
     if act is not None:
-        fig, ax = plt.subplots(figsize=(9, 4))
+        fig, ax = subplots(figsize=(9, 4))
         for k in sorted(k for k in act if k.startswith('thruster_thrust.')):
             ax.plot(act['t'], act[k], lw=1.0, label='F' + str(int(k.split('.')[-1]) + 1))
         ax.set_xlabel('time [s]')

@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from ..metrics import ship as metrics
-from .figure import plt, save
+from .figure import save, subplots
 
 # plan-view outline in ship lengths / beams (bow at +0.5 L), body FRD x, y
 _OUTLINE_X = np.array([0.5, 0.42, 0.3, -0.4, -0.5, -0.5, -0.4, 0.3, 0.42, 0.5])
@@ -31,7 +31,7 @@ def track(series, scenario, out_dir):
     ns = metrics._ns(scenario)
     st = series[ns + '/state']
     length, breadth = _dims(scenario)
-    fig, ax = plt.subplots(figsize=(7, 7))
+    fig, ax = subplots(figsize=(7, 7))
     ax.plot(st['east'], st['north'], 'b-', lw=1)
     t = st['t']
     every = max(1, int(np.searchsorted(t, t[0] + 60.0)))   # an outline each minute
@@ -56,7 +56,7 @@ def histories(series, scenario, out_dir):
             ('rudder [deg] (+ stbd)', act['t'], np.degrees(act['surfaces.rudder'])),
             ('surge speed [kn]', t, st['surge'] / metrics.KNOT),
             ('shaft [rpm]', act['t'], act['shaft_speed'] * 60.0 / (2 * math.pi))]
-    fig, axes = plt.subplots(len(rows), 1, figsize=(8, 10), sharex=True)
+    fig, axes = subplots(len(rows), 1, figsize=(8, 10), sharex=True)
     for ax, (label, x, y) in zip(axes, rows):
         ax.plot(x, y, lw=1)
         ax.set_ylabel(label, fontsize=8)
@@ -74,7 +74,7 @@ def manoeuvre(series, scenario, out_dir):
 def spiral(series, scenario, out_dir):
     """Steady rate of turn against rudder angle, plus the time histories."""
     m = metrics.spiral(series, scenario)
-    fig, ax = plt.subplots(figsize=(6, 5))
+    fig, ax = subplots(figsize=(6, 5))
     ax.plot(m['rudder_deg'], m['steady_yaw_rate_deg_s'], 'o-', label='each step')
     unsettled = [i for i, ok in enumerate(m['settled']) if ok is False]
     if unsettled:

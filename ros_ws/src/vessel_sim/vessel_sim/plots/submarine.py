@@ -7,19 +7,19 @@ line-up, and the trim controller's heave-velocity and pitch-rate errors (Figs IV
 import numpy as np
 
 from ..metrics import submarine as sm
-from .figure import plt, save
+from .figure import save, subplots
 
 FT = 0.3048
 
 
 def depth_pitch(series, scenario, out_dir):
-    fig, axes = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    fig, axes = subplots(3, 1, figsize=(8, 9), sharex=True)
     _response(axes, series, scenario)
     return [_save(fig, out_dir, scenario, 'response')]
 
 
 def trim(series, scenario, out_dir):
-    fig, axes = plt.subplots(5, 1, figsize=(8, 14), sharex=True)
+    fig, axes = subplots(5, 1, figsize=(8, 14), sharex=True)
     _response(axes[:3], series, scenario)
     act = sm._actuators(series, scenario)
     ax = axes[3]

@@ -12,13 +12,10 @@ import os
 import re
 import sys
 
-import matplotlib
-matplotlib.use('Agg')
-import matplotlib.pyplot as plt  # noqa: E402
-
-from ..bag.field_units import field_units, unit_of  # noqa: E402
-from ..bag.reader import Bag, BagReadError  # noqa: E402
-from ..bag.series import read_series  # noqa: E402
+from ..bag.field_units import field_units, unit_of
+from ..bag.reader import Bag, BagReadError
+from ..bag.series import read_series
+from ..plots.figure import subplots
 
 LEFT_OUT = re.compile(r'(^header\.|covariance|(^|\.)(sec|nanosec)$)')
 PER_FIGURE = 12
@@ -46,8 +43,8 @@ def plot_bag(bag_path, out_dir, topics=None, fields=None):
             continue
         groups = [names[i:i + PER_FIGURE] for i in range(0, len(names), PER_FIGURE)]
         for g, group in enumerate(groups):
-            fig, axes = plt.subplots(len(group), 1, figsize=(8, 1.6 + 1.4 * len(group)),
-                                     sharex=True, squeeze=False)
+            fig, axes = subplots(len(group), 1, figsize=(8, 1.6 + 1.4 * len(group)),
+                                 sharex=True, squeeze=False)
             for ax, name in zip(axes[:, 0], group):
                 ax.plot(s['t'], s[name], lw=0.8)
                 unit = unit_of(units, name)
@@ -61,7 +58,6 @@ def plot_bag(bag_path, out_dir, topics=None, fields=None):
             path = os.path.join(out_dir, f'{name}{"_" + str(g + 1) if len(groups) > 1 else ""}'
                                          '.png')
             fig.savefig(path, dpi=90)
-            plt.close(fig)
             paths.append(path)
     return paths, bag.problems
 

@@ -63,13 +63,11 @@ def deviation(r):
 
 def deviation_plot(results, vessel, path):
     """Horizontal bars: each judged row's deviation in tolerance units (inside +-1 passes)."""
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
+    from ..plots.figure import subplots
     rows = [(r['id'], deviation(r)) for r in results if deviation(r) is not None]
     if not rows:
         return None
-    fig, ax = plt.subplots(figsize=(8.0, 0.6 + 0.22 * len(rows)))
+    fig, ax = subplots(figsize=(8.0, 0.6 + 0.22 * len(rows)))
     labels = [i.split('.', 1)[1] for i, _ in rows]
     values = [max(-5.0, min(5.0, d)) for _, d in rows]
     colours = ['tab:green' if abs(d) <= 1.0 else 'tab:red' for _, d in rows]
@@ -83,7 +81,6 @@ def deviation_plot(results, vessel, path):
     ax.set_title(f'{_title(vessel)}: measured against expected')
     fig.tight_layout()
     fig.savefig(path, dpi=90)
-    plt.close(fig)
     return path
 
 
