@@ -178,3 +178,20 @@ def test_a_read_only_tree_caches_compiled_code_in_the_user_cache_without_setting
     where = (cache / 'vessel_sim' / 'numba' if home_writable
              else tmp / f'vessel_sim-numba-{os.getuid()}')
     assert [p.name.split('-')[0] for p in where.rglob('*.nbi')] == ['plus_one.plus_one']
+
+
+def test_importing_every_module_changes_neither_the_environment_nor_the_plot_backend():
+    """No side effects at import: after importing every module of both packages (in a fresh
+    process) os.environ is as it was and matplotlib has chosen no backend."""
+    names = sorted(m for m in modules(PACKAGES) if not m.endswith('__main__'))
+    code = textwrap.dedent(f"""
+        import importlib, os
+        before = dict(os.environ)
+        for name in {names!r}:
+            importlib.import_module(name)
+        changed = sorted(set(os.environ.items()) ^ set(before.items()))
+        assert not changed, changed
+        import matplotlib
+        assert matplotlib.rcParams._get_backend_or_none() is None, matplotlib.get_backend()
+    """)
+    subprocess.run([sys.executable, '-c', code], check=True)
