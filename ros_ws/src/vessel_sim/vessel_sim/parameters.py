@@ -86,7 +86,7 @@ class ParamReader:
 
     def string(self, key, default):
         v = self._lookup(key, default)[1]
-        if not isinstance(v, str) or not v:
+        if not isinstance(v, str) or not v.strip():
             raise ParameterError(self.name(key), v, 'a non-empty string')
         return v
 

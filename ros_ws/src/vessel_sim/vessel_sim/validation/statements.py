@@ -15,7 +15,7 @@ import re
 import yaml
 
 from .. import registry
-from ..parameters import ParameterError
+from ..parameters import ParameterError, ParamReader
 from ..units import to_si
 
 ROW_KEYS = {'id', 'statement', 'source', 'scenario', 'set', 'measure', 'expected', 'tolerance',
@@ -92,9 +92,9 @@ def check_row(row, where):
         bad('row', row, 'a mapping')
     for key in sorted(set(row) - ROW_KEYS):
         bad(key, row[key], 'one of ' + ', '.join(sorted(ROW_KEYS)))
+    reader = _RowReader(row, where)
     for key in ('id', 'statement', 'reason'):
-        if not isinstance(row.get(key), str) or not row[key].strip():
-            bad(key, row.get(key), 'a non-empty string')
+        reader.string(key, None)
     src = row.get('source')
     if not isinstance(src, dict) or not str(src.get('docs', '')).startswith('docs/') \
             or not src.get('section'):
@@ -133,8 +133,15 @@ def check_row(row, where):
             [(f'tolerance.{k}', tol[k]) for k in ('abs', 'min', 'max') if k in tol]:
         if value is not None and not isinstance(value, (int, float)):
             parse_value(value, f'{where}: {key}')
-    if 'rel' in tol and not (isinstance(tol['rel'], (int, float)) and tol['rel'] >= 0):
-        bad('tolerance.rel', tol['rel'], 'a fraction >= 0')
+    if 'rel' in tol:
+        reader.section('tolerance').number('rel', low=0.0)    # a fraction
+
+
+class _RowReader(ParamReader):
+    """A row's values, named as its errors name them: '<file> row <n>: <key>'."""
+
+    def name(self, key):
+        return f'{self.prefix}: {key}'
 
 
 def check_cause(cause, lost, bad):
