@@ -26,6 +26,7 @@ import time
 
 import yaml
 
+from .. import registry
 from ..scenario import list_scenarios, load_scenario, namespace, node_name, node_parameters, \
     ros_value, to_file, vessel_parameters, vessel_view, world_parameters
 from .progress import Progress, sim_time_path, watch_ticks
@@ -307,11 +308,11 @@ def summarise(world, series, out_dir, wall, plots=True):
         view = vessel_view(world, v)
         entry = {'vessel': v['vessel']}
         if v['metrics']:
-            entry['metrics'] = _call(v['metrics'], series, view)
+            entry['metrics'] = _call('metrics', v['metrics'], series, view)
         if v['plots'] and plots:    # a world of several: each vessel's plots in its folder
             where = out_dir if len(world['vessels']) == 1 else os.path.join(out_dir, v['name'])
             os.makedirs(where, exist_ok=True)
-            made += _call(v['plots'], series, view, where)
+            made += _call('plots', v['plots'], series, view, where)
         summary['vessels'][v['name']] = entry
     if len(world['vessels']) == 1:       # the single-vessel format: its measures at the top
         only = summary['vessels'][world['vessels'][0]['name']]
@@ -336,9 +337,9 @@ def _json_safe(v):
     return v
 
 
-def _call(ref, *args):
-    module, func = ref.split(':')
-    return getattr(importlib.import_module(module), func)(*args)
+def _call(key, ref, *args):
+    """The function a scenario's `key` (metrics, plots) names, 'module:function', called."""
+    return registry.resolve(ref, key)(*args)
 
 
 def main(argv=None):
