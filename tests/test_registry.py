@@ -123,7 +123,7 @@ def test_listing_the_vessels_imports_no_model():
             "print(sorted(m for m in sys.modules if m.startswith('vessel_sim.models.')))")
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
                          check=True).stdout
-    assert out.strip() == "['vessel_sim.models.base']"
+    assert out.strip() == '[]'
 
 
 def test_the_readme_lists_every_file_the_test_boat_brings():
