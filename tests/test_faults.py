@@ -1,16 +1,17 @@
-"""Faults of a running graph: a controller killed and restarted, injected sensor faults, the
-recorder restarted. Every node is a process; the probe watches the topics."""
+"""Faults of a running graph: a controller killed and restarted, the recorder restarted (every
+node a process, the probe watching the topics); injected sensor faults (the plant in this
+process)."""
 import math
 import signal
 
 import pytest
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from geometry_msgs.msg import PoseStamped, TwistWithCovarianceStamped
+from geometry_msgs.msg import PoseStamped
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import FluidPressure, Imu
 from vessel_msgs.msg import ActuatorState, ThrusterCommand
 
 from graph import PROBE
+from plant_loop import plant, run
 from vessel_sim.bag.reader import Bag
 
 ROV_ENV = '{"current": {"speed": 0.3, "direction": 1.5708}, "seabed_depth": 15.0, ' \
@@ -87,38 +88,33 @@ def test_controller_killed_and_restarted_safe_action_then_lockstep_resumes(ros_g
     assert plant.poll() is None
 
 
-def test_injected_sensor_faults_reach_the_sensors_and_diagnostics(ros_graph):
-    diags = ros_graph.collect(DiagnosticArray, '/diagnostics', 1000)
-    dvl = ros_graph.collect(TwistWithCovarianceStamped, '/rov/dvl', 1000)
-    pressure = ros_graph.collect(FluidPressure, '/rov/pressure', 1000)
-    imu = ros_graph.collect(Imu, '/rov/imu/data', 2000)
-    ros_graph.lockstep('/rov')
-    plant = ros_graph.start('vessel_sim', 'plant', ns='/rov', params={
-        'vessel': 'rov', 'mode': 'realtime', 'rate': 2.0, 'duration': 8.0,
-        'initial.down': 5.0, 'initial.u': 0.5,
-        'environment': f"'{ROV_ENV}'", 'participants': [PROBE], 'seed': 3,
-        'sensors.dvl.faults': "'[{kind: freeze, start: 2.0, end: 4.0}]'",
-        'sensors.pressure.faults': "'[{kind: dropout, start: 3.0, end: 5.0}]'",
+def test_injected_sensor_faults_reach_the_sensors_and_diagnostics():
+    """In this process: the plant as the node runs it (VesselPlant on the tick engine), its
+    parameters as the node takes them (fault windows as YAML text)."""
+    rov = plant('/rov', vessel='rov', **{
+        'initial.down': 5.0, 'initial.u': 0.5, 'environment': ROV_ENV, 'seed': 3,
+        'sensors.dvl.faults': '[{kind: freeze, start: 2.0, end: 4.0}]',
+        'sensors.pressure.faults': '[{kind: dropout, start: 3.0, end: 5.0}]',
         'sensors.imu.dropout': 0.25})
-    assert ros_graph.spin_until(lambda: plant.poll() is not None, 60.0)
-    assert plant.returncode == 0, ros_graph.output(plant)[-2000:]
-    ros_graph.spin_until(lambda: False, 1.0)
+    run([rov], 8.0)
+    out = rov.published
+    dvl, pressure, imu = out['dvl'], out['pressure'], out['imu/data']
+    diags = out['/diagnostics']
     # freeze: the last sample before 2 s repeated with new stamps, then fresh samples
-    frozen = [m.twist.twist.linear for m in (m for _, m in dvl)
-              if 2.0 <= t_of(m.header.stamp) < 4.0]
-    before = [m.twist.twist.linear for m in (m for _, m in dvl) if t_of(m.header.stamp) < 2.0]
-    after = [m.twist.twist.linear for m in (m for _, m in dvl) if t_of(m.header.stamp) >= 4.0]
+    frozen = [m.twist.twist.linear for m in dvl if 2.0 <= t_of(m.header.stamp) < 4.0]
+    before = [m.twist.twist.linear for m in dvl if t_of(m.header.stamp) < 2.0]
+    after = [m.twist.twist.linear for m in dvl if t_of(m.header.stamp) >= 4.0]
     assert len(frozen) == 10 and all(v == before[-1] for v in frozen)
     assert len(after) == 21 and len({(v.x, v.y, v.z) for v in after}) > 10
     # dropout window: no pressure sample stamped in [3, 5)
-    p_t = [t_of(m.header.stamp) for _, m in pressure]
+    p_t = [t_of(m.header.stamp) for m in pressure]
     assert not [t for t in p_t if 3.0 <= t < 5.0] and len(p_t) == 81 - 20
     # random dropouts: about a quarter of the IMU samples lost
     assert 801 * 0.65 < len(imu) < 801 * 0.85
-    level = {name: max(s.level for _, s in statuses(diags, f'plant: {name}'))
+    level = {name: max(s.level for d in diags for s in d.status if f'plant: {name}' in s.name)
              for name in ('dvl fault', 'pressure fault')}
     assert level == {'dvl fault': DiagnosticStatus.WARN, 'pressure fault': DiagnosticStatus.WARN}
-    final = diags[-1][1]
+    final = diags[-1]
     counts = {s.name.split(': ', 1)[1]: int(s.values[0].value) for s in final.status}
     assert counts['dvl fault'] == 10 and counts['pressure fault'] == 20
     assert counts['imu dropout'] == 801 - len(imu)

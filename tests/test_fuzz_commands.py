@@ -1,31 +1,23 @@
 """Fuzzed commands: random and malformed messages on every command topic of every vessel.
 
-One plant per vessel (separate namespaces, one graph, realtime). For a few seconds each topic
-gets a seeded random mix of in-range, huge (clamped), non-finite, wrong-length, bad-enum and
-out-of-order (stamped before the command in force) messages. The plants must keep running with
-a finite state, and /diagnostics must count exactly the messages that had to be rejected.
-Invalid parameter files end the plant with one line and exit code 2 (unknown vessel names:
-test_plant_node.py).
+Every vessel's plant in one world, in this process (VesselPlant on the tick engine, as the plant
+node and the library loop run it; the node's own handling of a bad command over DDS:
+test_plant_node.py). For a few seconds of simulated time each topic gets a seeded random mix of
+in-range, huge (clamped), non-finite, wrong-length, bad-enum and out-of-order (stamped before
+the command in force) messages. The plants must keep stepping with a finite state, and
+/diagnostics must count exactly the messages that had to be rejected.
 """
 import math
-import os
-import subprocess
 
 import numpy as np
-import pytest
 from builtin_interfaces.msg import Time
-from diagnostic_msgs.msg import DiagnosticArray
-from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
-from vessel_msgs.msg import PropulsionCommand, VesselState
+from vessel_msgs.msg import PropulsionCommand
 
-from graph import ROOT, RosGraph
+from plant_loop import plant, run
 from vessel_sim import registry
 from vessel_sim.runtime.vessel import COMMAND_TOPICS
-from vessel_sim.tools.ros2run import executable_path
 
 VESSELS = registry.names()
-QOS = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
-                 history=HistoryPolicy.KEEP_LAST)
 MODE_OF_FIELD = {'shaft_speed': PropulsionCommand.SHAFT_SPEED,
                  'engine_order': PropulsionCommand.ENGINE_ORDER,
                  'speed': PropulsionCommand.SPEED}
@@ -38,9 +30,12 @@ ATTR_FIELD = {    # message attribute -> model command field
 }
 
 
-def command_fields(vessel):
-    from vessel_sim.simulation import Simulation
-    return Simulation.from_config(vessel, seed=0).model.command_fields
+def valid_message(topic, fields):
+    """The message type's defaults, with one thrust per thruster of the vessel."""
+    msg = COMMAND_TOPICS[topic][0]()
+    if topic == 'cmd/thrusters':
+        msg.thrust = [0.0] * fields['thrusters'].size
+    return msg
 
 
 def fuzz_message(topic, fields, rng):
@@ -97,73 +92,41 @@ def finite(msg):
     return True
 
 
-def test_fuzzed_commands_never_crash_the_plant_and_are_counted(ros_graph):
+FIRST_NS = 1_000_000_000                                   # a valid command on every topic
+FUZZ_NS = {1_500_000_000 + k * 50_000_000 for k in range(40)}  # then a fuzzed one, 40 times
+END = 5.0                                                  # [s] simulated
+
+
+def stamp_ns(msg):
+    return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+
+
+def test_fuzzed_commands_never_crash_the_plant_and_are_counted():
     rng = np.random.default_rng(20261214)
-    node = ros_graph.probe()
-    diags = ros_graph.collect(DiagnosticArray, '/diagnostics', 5000)
-    states = {v: ros_graph.collect(VesselState, f'/{v}/state', 5000) for v in VESSELS}
-    plants, pubs, fields = {}, {}, {}
-    for v in VESSELS:
-        fields[v] = command_fields(v)
-        plants[v] = ros_graph.start('vessel_sim', 'plant', ns=f'/{v}', name=f'plant_{v}',
-                                    params={'vessel': v, 'mode': 'realtime', 'rate': 1.0,
-                                            'state_rate': 10.0})
-        for topic, (msg_type, names, _) in COMMAND_TOPICS.items():
-            if any(n in fields[v] for n in names):
-                pubs[v, topic] = node.create_publisher(msg_type, f'/{v}/{topic}', QOS)
-    assert ros_graph.spin_until(lambda: all(p.get_subscription_count() > 0
-                                            for p in pubs.values()), 60.0), \
-        {k: ros_graph.output(plants[k[0]])[-800:] for k, p in pubs.items()
-         if p.get_subscription_count() == 0}
-    ros_graph.spin_until(lambda: False, 1.0)   # let every match settle on both sides
-    for (v, topic), pub in pubs.items():       # a valid command first: something in force
-        pub.publish(COMMAND_TOPICS[topic][0]())
-    ros_graph.spin_until(lambda: False, 0.5)
-    expected = {key: 0 for key in pubs}
-    sent = 0
-    for _ in range(40):
-        for (v, topic), pub in pubs.items():
-            msg, rejected = fuzz_message(topic, fields[v], rng)
-            pub.publish(msg)
-            expected[v, topic] += rejected
-            sent += 1
-        ros_graph.spin_until(lambda: False, 0.05)
-    ros_graph.spin_until(lambda: False, 2.5)   # > 1 s sim: the periodic /diagnostics follows
+    plants = {v: plant(f'/{v}', vessel=v, state_rate=10.0) for v in VESSELS}
+    topics = [(v, topic) for v, p in plants.items() for topic in p.inbox.topics]
+    expected = {key: 0 for key in topics}
 
-    assert all(p.poll() is None for p in plants.values()), \
-        {v: ros_graph.output(p)[-1500:] for v, p in plants.items() if p.poll() is not None}
-    for v in VESSELS:
-        assert states[v] and all(finite(m) for _, m in states[v]), v
+    def send(t_ns, final):
+        if t_ns == FIRST_NS:                   # a valid command first: something in force
+            for v, topic in topics:
+                plants[v].receive(topic, valid_message(topic, plants[v].sim.model.command_fields))
+        elif t_ns in FUZZ_NS:
+            for v, topic in topics:
+                msg, rejected = fuzz_message(topic, plants[v].sim.model.command_fields, rng)
+                plants[v].receive(topic, msg)
+                expected[v, topic] += rejected
+    run(list(plants.values()), END, send)       # raises if a plant fails
+
+    for v, p in plants.items():                 # still stepping, its state finite, to the end
+        states = p.published['state']
+        assert all(finite(m) for m in states), v
+        assert stamp_ns(states[-1]) == END * 1e9, v
     counts = {}
-    for _, d in diags:
-        for s in d.status:
-            ns, _, name = s.name.partition('/plant: rejected ')
-            if name:
-                counts[ns.strip('/'), name] = int(s.values[0].value)
-    assert all(expected.values()) and counts == expected, (sent, expected)
     for p in plants.values():
-        assert ros_graph.stop(p) == 0, ros_graph.output(p)[-1500:]
-
-
-@pytest.mark.parametrize('text, needle', [
-    ('model: {mass: [1, 2\n', "'params_file'"),                 # not YAML
-    ('- 1\n- 2\n', 'expected a mapping'),                      # not a mapping
-    (None, "'model.inertia_surge' = 'heavy'"),                 # a value of the wrong kind
-])
-def test_invalid_parameter_file_exits_with_one_line(text, needle, tmp_path):
-    path = tmp_path / 'rov.yaml'
-    if text is None:
-        src = os.path.join(ROOT, 'ros_ws', 'src', 'vessel_sim', 'params', 'rov.yaml')
-        with open(src) as f:
-            lines = f.read().splitlines()
-        lines = [('  inertia_surge: heavy' if ln.startswith('  inertia_surge:') else ln)
-                 for ln in lines]
-        assert '  inertia_surge: heavy' in lines
-        text = '\n'.join(lines) + '\n'
-    path.write_text(text)
-    proc = subprocess.run([executable_path('vessel_sim', 'plant'), '--ros-args',
-                           '-p', 'vessel:=rov', '-p', f'params_file:={path}'],
-                          env=RosGraph(tmp_path).env, capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 2
-    lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
-    assert len(lines) == 1 and needle in lines[0], proc.stderr
+        for d in p.published['/diagnostics']:
+            for s in d.status:
+                ns, _, name = s.name.partition('/plant: rejected ')
+                if name:
+                    counts[ns.strip('/'), name] = int(s.values[0].value)
+    assert all(expected.values()) and counts == expected, expected

@@ -67,17 +67,20 @@ def test_rov_plant_topics_types_and_rates(ros_graph):
 
 
 def test_nan_and_out_of_range_commands_rejected_plant_keeps_running(ros_graph):
+    """The node's side of bad commands (taken over DDS, reported on /diagnostics, the process
+    unharmed); what the plant does with every kind of bad command: test_fuzz_commands.py."""
+    from rclpy.duration import Duration
     diags = ros_graph.collect(DiagnosticArray, '/diagnostics', 100)
     odom = ros_graph.collect(Odometry, '/rov/odom', 1000)
     node = ros_graph.probe()
     pub = node.create_publisher(ThrusterCommand, '/rov/cmd/thrusters', 10)
-    ros_graph.start('vessel_sim', 'plant', ns='/rov', params={
+    plant = ros_graph.start('vessel_sim', 'plant', ns='/rov', params={
         'vessel': 'rov', 'mode': 'realtime', 'rate': 2.0, 'duration': 8.0})
     assert ros_graph.spin_until(lambda: len(odom) > 20 and pub.get_subscription_count() > 0, 30.0)
-    ros_graph.spin_until(lambda: False, 0.5)   # let the new match settle on both sides
     pub.publish(ThrusterCommand(thrust=[math.nan, 0.0, 0.0, 0.0]))
     pub.publish(ThrusterCommand(thrust=[1.0, 2.0]))
     pub.publish(ThrusterCommand(thrust=[5000.0, 0.0, 0.0, 0.0]))
+    assert pub.wait_for_all_acked(Duration(seconds=20.0)), 'the plant never acknowledged them'
     n_before = len(odom)
 
     def reported():
@@ -91,26 +94,21 @@ def test_nan_and_out_of_range_commands_rejected_plant_keeps_running(ros_graph):
     counts = {s.name: int(s.values[0].value) for _, d in diags for s in d.status
               if 'rejected cmd/thrusters' in s.name}
     assert max(counts.values()) >= 2     # the NaN and the wrong length
+    assert ros_graph.stop(plant) == 0, ros_graph.output(plant)[-1500:]
 
 
-@pytest.mark.parametrize('param, value, needle', [
-    ('model.inertia_surge', '-5.0', "model.inertia_surge' = -5.0"),
-    ('vessel', 'boat', "'vessel' = 'boat'"),
-    ('mode', 'fast', "'mode' = 'fast'"),
-    ('sensors.imu.rate', '-1.0', 'sensors.imu.rate'),
-    ('tf_child_frame', '/base', "'tf_child_frame' = '/base'"),
-    ('frame_prefix', 'rov2', "'frame_prefix' = 'rov2'"),
-])
-def test_invalid_parameter_exits_with_one_line(param, value, needle, tmp_path):
+def test_invalid_parameter_exits_with_one_line(tmp_path):
+    """The node's error exit: one line and code 2 (each parameter's own error, without a
+    process: test_plant_parameters.py)."""
     from graph import RosGraph
     g = RosGraph(tmp_path)
     out = subprocess.run([executable_path('vessel_sim', 'plant'), '--ros-args',
-                          '-p', f'{param}:={value}'], env=g.env, capture_output=True, text=True,
+                          '-p', 'mode:=fast'], env=g.env, capture_output=True, text=True,
                          timeout=60)
     assert out.returncode == 2
     lines = [line for line in out.stderr.splitlines() if line.strip()]
     assert len(lines) == 1, out.stderr
-    assert needle in lines[0] and 'allowed' in lines[0]
+    assert "'mode' = 'fast'" in lines[0] and 'allowed' in lines[0]
 
 
 @pytest.mark.parametrize('vessel', registry.names())
