@@ -107,6 +107,13 @@ class RosGraph:
             self.participant.read(sub.topic_name, sub)
         return box
 
+    def matched(self, *topics):
+        """True once each of the probe's subscriptions to these topics is matched to a publisher:
+        its side of the match; a publisher waits for its own side (e.g. the player's
+        --wait-for), and a sample it sends once both sides are matched is not lost."""
+        subs = [sub for topic, sub in self.subscriptions if topic in topics]
+        return len(subs) >= len(topics) and all(sub.get_publisher_count() > 0 for sub in subs)
+
     def lockstep(self, *namespaces):
         """Make the probe a lockstep participant that never ticks (as the recorder is) in these
         namespaces: a plant told to expect PROBE starts only once everything the probe

@@ -4,13 +4,13 @@ period (1 s of wall time); what was written reads back, gap-free, through the sa
 import os
 import signal
 import subprocess
-import time
 
 import numpy as np
 
 from graph import ROOT, RosGraph
 from vessel_sim.bag.reader import Bag
 from vessel_sim.bag.series import read_series
+from waits import on_disk, wait_until
 
 
 def _plant_pid(params_file):
@@ -28,12 +28,8 @@ def _plant_pid(params_file):
 
 def _last_clock(bag_dir):
     """The newest /clock time [s] readable from the bag as it is on disk now (-1: none yet)."""
-    try:
-        series = read_series(Bag(str(bag_dir)), ['/clock'])
-    except Exception:          # nothing readable yet
-        return -1.0
-    clock = series.get('/clock')
-    return float(clock['t'][-1]) if clock is not None and len(clock['t']) else -1.0
+    clock = on_disk(bag_dir, ['/clock']).get('/clock', [])
+    return float(clock[-1]) if len(clock) else -1.0
 
 
 def test_a_killed_plant_leaves_a_readable_bag_up_to_its_last_flush(tmp_path):
@@ -45,13 +41,12 @@ def test_a_killed_plant_leaves_a_readable_bag_up_to_its_last_flush(tmp_path):
         stderr=subprocess.PIPE, text=True)
     params = str(out / 'logs' / 'plant_params.yaml')
     bag = out / 'bag'
-    seen = -1.0
-    deadline = time.monotonic() + 120
-    while seen < 2.0 and time.monotonic() < deadline and runner.poll() is None:
-        seen = _last_clock(bag)            # a flushed chunk with two simulated seconds
-        time.sleep(0.2)
-    assert seen >= 2.0, 'the bag never had two seconds flushed'
-    time.sleep(1.5)                        # more than the 1 s flush period: another flush
+    # a flushed chunk with two simulated seconds, then another flush
+    assert wait_until(lambda: _last_clock(bag) >= 2.0 or runner.poll() is not None, 120) and \
+        runner.poll() is None, 'the bag never had two seconds flushed'
+    seen = _last_clock(bag)
+    assert wait_until(lambda: _last_clock(bag) > seen or runner.poll() is not None, 30) and \
+        runner.poll() is None, f'no flush after the one to {seen} s'
     pid = _plant_pid(params)
     assert pid is not None
     os.kill(pid, signal.SIGKILL)

@@ -7,6 +7,7 @@ from rosbags.rosbag2 import StoragePlugin, Writer as RosbagsWriter
 from rosbags.typesys import Stores, get_typestore
 
 from test_bag_format import write_run
+from vessel_sim.bag.reader import Bag
 
 JAZZY = get_typestore(Stores.ROS2_JAZZY)
 
@@ -15,8 +16,31 @@ def t_of(stamp):
     return stamp.sec * 10**9 + stamp.nanosec
 
 
-def play(ros_graph, bag, *args, topics=('/clock', '/rov/imu/data'), timeout=30.0,
+def start_paused(ros_graph, bag, *args, topics=('/clock',)):
+    """Start the player paused on `bag`; returns (process, its resume client) once the probe's
+    subscriptions to `topics` are matched to it and it offers ~/resume."""
+    from std_srvs.srv import Trigger
+    proc = ros_graph.start('vessel_sim', 'player', str(bag), '--start-paused',
+                           '--wait-for', *topics, *args)
+    client = ros_graph.probe().create_client(Trigger, '/player/resume')
+    assert ros_graph.spin_until(lambda: (ros_graph.matched(*topics) and
+                                         client.service_is_ready()) or proc.poll() is not None,
+                                20.0) and proc.poll() is None, ros_graph.output(proc)
+    return proc, client
+
+
+def resume(ros_graph, proc, client):
+    """Resume the player (both sides matched: it waits for its own with --wait-for)."""
+    from std_srvs.srv import Trigger
+    future = client.call_async(Trigger.Request())
+    assert ros_graph.spin_until(lambda: future.done(), 10.0) and future.result().success, \
+        ros_graph.output(proc)
+
+
+def play(ros_graph, bag, *args, expect, topics=('/clock', '/rov/imu/data'), timeout=30.0,
          best_effort=('/rov/imu/data', '/x/imu')):
+    """Play `bag` to its end; returns (process, {topic: [(wall time, message)]}) once the
+    process has exited and each topic of `expect` has received its count of messages."""
     from rosgraph_msgs.msg import Clock
     from sensor_msgs.msg import Imu
     from std_msgs.msg import Float64
@@ -27,16 +51,17 @@ def play(ros_graph, bag, *args, topics=('/clock', '/rov/imu/data'), timeout=30.0
     be_qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT)
     boxes = {t: ros_graph.collect(types[t], t, be_qos if t in best_effort else 100)
              for t in topics}
-    proc = ros_graph.start('vessel_sim', 'player', str(bag), '--wait-for', *topics,
-                           '--delay', '0.5', *args)
-    ros_graph.spin_until(lambda: proc.poll() is not None, timeout)
-    ros_graph.spin_until(lambda: False, 0.5)        # the last messages in flight
+    proc, client = start_paused(ros_graph, bag, *args, topics=topics)
+    resume(ros_graph, proc, client)
+    assert ros_graph.spin_until(lambda: proc.poll() is not None and
+                                all(len(boxes[t]) >= n for t, n in expect.items()), timeout), \
+        ({t: len(b) for t, b in boxes.items()}, expect, ros_graph.output(proc))
     return proc, boxes
 
 
 def test_clock_and_stamps_match_the_bag(ros_graph, tmp_path):
     write_run(str(tmp_path / 'bag'), seconds=2.0)
-    proc, boxes = play(ros_graph, tmp_path / 'bag')
+    proc, boxes = play(ros_graph, tmp_path / 'bag', expect={'/clock': 200, '/rov/imu/data': 200})
     assert proc.returncode == 0, ros_graph.output(proc)
     expected = np.arange(200) * 10_000_000
     np.testing.assert_array_equal([t_of(m.clock) for _, m in boxes['/clock']], expected)
@@ -48,7 +73,7 @@ def test_clock_and_stamps_match_the_bag(ros_graph, tmp_path):
 @pytest.mark.parametrize('rate', [1.0, 2.0])
 def test_rate_factor_scales_bag_time_against_wall_time(ros_graph, tmp_path, rate):
     write_run(str(tmp_path / 'bag'), seconds=3.0)
-    proc, boxes = play(ros_graph, tmp_path / 'bag', '--rate', str(rate))
+    proc, boxes = play(ros_graph, tmp_path / 'bag', '--rate', str(rate), expect={'/clock': 300})
     clocks = boxes['/clock']
     assert len(clocks) == 300
     (w0, c0), (w1, c1) = clocks[0], clocks[-1]
@@ -61,7 +86,7 @@ def test_generated_clock_filter_and_remap(ros_graph, tmp_path):
     write_run(str(tmp_path / 'bag'), seconds=1.0)
     proc, boxes = play(ros_graph, tmp_path / 'bag', '--topics', '/rov/imu/data',
                        '--remap', '/rov/imu/data:=/x/imu', '--clock-rate', '20',
-                       topics=('/clock', '/x/imu'))
+                       topics=('/clock', '/x/imu'), expect={'/x/imu': 100, '/clock': 20})
     assert proc.returncode == 0, ros_graph.output(proc)
     assert len(boxes['/x/imu']) == 100
     # /clock not played from the bag: generated at 20 Hz on multiples of 50 ms
@@ -71,27 +96,24 @@ def test_generated_clock_filter_and_remap(ros_graph, tmp_path):
 
 def test_start_offset_and_duration(ros_graph, tmp_path):
     write_run(str(tmp_path / 'bag'), seconds=3.0)
-    proc, boxes = play(ros_graph, tmp_path / 'bag', '--start-offset', '1.0', '--duration', '0.5')
+    proc, boxes = play(ros_graph, tmp_path / 'bag', '--start-offset', '1.0', '--duration', '0.5',
+                       expect={'/clock': 51})
     stamps = [t_of(m.clock) for _, m in boxes['/clock']]
     assert stamps[0] == 1_000_000_000 and stamps[-1] == 1_500_000_000
     assert len(stamps) == 51
 
 
 def test_start_paused_then_resume_service(ros_graph, tmp_path):
-    from std_srvs.srv import Trigger
     write_run(str(tmp_path / 'bag'), seconds=0.5)
     from rosgraph_msgs.msg import Clock
     box = ros_graph.collect(Clock, '/clock', 100)
-    proc = ros_graph.start('vessel_sim', 'player', str(tmp_path / 'bag'), '--start-paused',
-                           '--wait-for', '/clock')
-    client = ros_graph.probe().create_client(Trigger, '/player/resume')
-    assert ros_graph.spin_until(lambda: client.service_is_ready(), 20)
-    ros_graph.spin_until(lambda: False, 1.0)
+    proc, client = start_paused(ros_graph, tmp_path / 'bag')
+    assert ros_graph.spin_until(lambda: 'paused at 0.000 s' in ros_graph.output(proc), 20), \
+        ros_graph.output(proc)                 # it holds the first message
     assert box == []                        # paused: nothing played
-    future = client.call_async(Trigger.Request())
-    assert ros_graph.spin_until(lambda: future.done(), 10) and future.result().success
-    ros_graph.spin_until(lambda: proc.poll() is not None, 20)
-    ros_graph.spin_until(lambda: False, 0.3)
+    resume(ros_graph, proc, client)
+    assert ros_graph.spin_until(lambda: proc.poll() is not None and len(box) >= 50, 20), \
+        (len(box), ros_graph.output(proc))
     assert len(box) == 50
 
 
@@ -112,7 +134,8 @@ def test_plays_a_bag_written_by_rosbags(ros_graph, tmp_path):
                 linear_acceleration_covariance=np.zeros(9))
             writer.write(conn, 5 * 10**9 + k * 10**7, JAZZY.serialize_cdr(msg, conn.msgtype))
     # no offered QoS in this bag: the player offers reliable, keep last 10
-    proc, boxes = play(ros_graph, path, topics=('/rov/imu/data',), best_effort=())
+    proc, boxes = play(ros_graph, path, topics=('/rov/imu/data',), best_effort=(),
+                       expect={'/rov/imu/data': 50})
     assert proc.returncode == 0, ros_graph.output(proc)
     assert [m.angular_velocity.x for _, m in boxes['/rov/imu/data']] == [float(k) for k in
                                                                           range(50)]
@@ -123,7 +146,8 @@ def test_truncated_bag_names_the_file_and_plays_what_is_readable(ros_graph, tmp_
     data = (tmp_path / 'bag' / 'bag_0.mcap').read_bytes()
     cut = tmp_path / 'cut.mcap'
     cut.write_bytes(data[:len(data) // 2])
-    proc, boxes = play(ros_graph, cut)
+    readable = sum(1 for _ in Bag(str(cut)).messages(['/clock']))
+    proc, boxes = play(ros_graph, cut, expect={'/clock': readable})
     assert proc.returncode == 1
     text = ros_graph.output(proc)
     assert 'cut.mcap' in text and 'not a complete MCAP file' in text and 'Traceback' not in text
@@ -153,8 +177,8 @@ def test_loop_starts_again_from_the_beginning(ros_graph, tmp_path):
     from rosgraph_msgs.msg import Clock
     write_run(str(tmp_path / 'bag'), seconds=0.3)
     box = ros_graph.collect(Clock, '/clock', 100)
-    proc = ros_graph.start('vessel_sim', 'player', str(tmp_path / 'bag'), '--loop',
-                           '--wait-for', '/clock', '--delay', '0.5')
+    proc, client = start_paused(ros_graph, tmp_path / 'bag', '--loop')
+    resume(ros_graph, proc, client)
     assert ros_graph.spin_until(lambda: sum(1 for _, m in box if t_of(m.clock) == 0) >= 3, 20)
     ros_graph.stop(proc)
     stamps = [t_of(m.clock) for _, m in box]

@@ -5,7 +5,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -14,6 +13,7 @@ from rosbags.typesys import Stores, get_typestore
 
 from vessel_sim.bag.reader import Bag
 from vessel_sim.bag.series import read_series
+from waits import on_disk, wait_until
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 JAZZY = get_typestore(Stores.ROS2_JAZZY)
@@ -28,15 +28,6 @@ def start_publisher(ros_graph, *args):
                             stdin=subprocess.DEVNULL)
     ros_graph.procs.append((proc, log))
     return proc
-
-
-def wait_output(ros_graph, proc, text, timeout):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if text in ros_graph.output(proc):
-            return True
-        time.sleep(0.1)
-    return False
 
 
 def start_recorder(ros_graph, out, **params):
@@ -74,15 +65,21 @@ def test_sigkill_loses_nothing_older_than_the_wall_clock_flush(ros_graph, tmp_pa
     out = tmp_path / 'bag'
     rec = start_recorder(ros_graph, out)
     pub = start_publisher(ros_graph, '--steps', '400', '--hold')
-    assert wait_output(ros_graph, pub, 'done 400', 60), ros_graph.output(pub)
-    time.sleep(1.5)         # everything sent has been received, and the 1 s flush has run since
+    topics = ('/clock', '/rov/pressure')
+    assert wait_until(lambda: 'done 400' in ros_graph.output(pub), 60), ros_graph.output(pub)
+
+    def flushed():          # the idle recorder's wall-clock flush has put every step on disk
+        held = on_disk(out, topics)
+        return all(len(held.get(t, ())) == 400 for t in topics)
+    assert wait_until(flushed, 20), ({t: len(s) for t, s in on_disk(out, topics).items()},
+                                     ros_graph.output(rec))
     rec.send_signal(signal.SIGKILL)
     rec.wait(10)
     assert not (out / 'metadata.yaml').exists()
     bag = Bag(str(out))
     assert bag.problems and 'bag_0.mcap' in bag.problems[0]
     series = read_series(bag)
-    for topic in ('/clock', '/rov/pressure'):
+    for topic in topics:
         # everything sent, gap-free: an idle recorder has flushed its open chunk
         np.testing.assert_allclose(series[topic]['t'], np.arange(400) * 0.01, atol=1e-12)
 
@@ -92,7 +89,8 @@ def test_topics_appearing_later_and_regex_selection(ros_graph, tmp_path):
     rec = ros_graph.start('vessel_sim', 'recorder',
                           params={'output': str(out), 'regex': '^/rov/pressure$',
                                   'discovery_period': 0.2})
-    time.sleep(2.0)
+    assert wait_until(lambda: 'recording to' in ros_graph.output(rec), 60), \
+        ros_graph.output(rec)       # up, and looking for topics, before they appear
     pub = start_publisher(ros_graph, '--steps', '600', '--no-wait', '--period', '0.005')
     assert pub.wait(60) == 0
     assert ros_graph.stop(rec) == 0, ros_graph.output(rec)
@@ -116,9 +114,7 @@ def test_unwritable_output_is_one_line_and_nonzero(ros_graph, tmp_path):
 def test_full_disk_is_one_line_and_nonzero(ros_graph, tmp_path):
     out = tmp_path / 'full'
     rec = start_recorder(ros_graph, out, max_bag_duration=1.0)
-    deadline = time.monotonic() + 20
-    while not (out / 'full_0.mcap').exists() and time.monotonic() < deadline:
-        time.sleep(0.05)
+    assert wait_until(lambda: (out / 'full_0.mcap').exists(), 20), ros_graph.output(rec)
     os.symlink('/dev/full', out / 'full_1.mcap')     # the second file of the split: no space
     start_publisher(ros_graph, '--steps', '300')
     assert rec.wait(60) == 1

@@ -10,8 +10,9 @@ rosbag2-compatible tool (rosbag2, rosbags, mcap-ros2). Messages are republished 
 (serialized bytes, stamps untouched), in log-time order, with QoS adapted to the recorded offers.
 /clock: the bag's own /clock messages when it has them, else ticks at --clock-rate Hz (default
 100) on exact multiples of the period. Pause/resume: services ~/set_paused (std_srvs/SetBool),
-~/pause and ~/resume (std_srvs/Trigger). A truncated or damaged bag is reported (one line per
-problem, naming the file) and what can be read is still played; the exit code is then 1.
+~/pause and ~/resume (std_srvs/Trigger); each pause is logged with the bag time it holds. A
+truncated or damaged bag is reported (one line per problem, naming the file) and what can be
+read is still played; the exit code is then 1.
 --lockstep makes playback deterministic for a node under test (scripts/replay controller): the
 player coordinates the lockstep barrier of docs/lockstep.md as the plant does. It starts once the
 `--participants` (fully qualified node names, e.g. /rov/station_keeping /recorder) are ready, and
@@ -273,9 +274,13 @@ class Player(Node):
             executor.spin_once(timeout_sec=min(0.05, max(0.0, until - time.monotonic())))
 
     def _wait_until(self, executor, t_ns):
+        held = False
         while True:
             due = self.timeline.wall_due(t_ns)
             if due is None:                         # paused
+                if not held:
+                    self.get_logger().info(f'paused at {t_ns * 1e-9:.3f} s of bag time')
+                    held = True
                 executor.spin_once(timeout_sec=0.05)
                 continue
             remaining = due - time.monotonic()
