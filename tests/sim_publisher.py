@@ -8,6 +8,7 @@ last. Prints 'done <steps>' when finished, then holds (keeps its publishers) unt
     python tests/sim_publisher.py --steps 300 [--period 0.002] [--hold]
 """
 import argparse
+import os
 import signal
 import sys
 import time
@@ -23,6 +24,7 @@ from vessel_sim.nodes.common import ros_init
 
 DT_NS = 10_000_000
 ACK_TIMEOUT = Duration(seconds=20.0)
+PROFILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'sim_publisher_fastdds.xml')
 
 
 def acknowledged(pubs, what):
@@ -38,6 +40,7 @@ def main():
     p.add_argument('--hold', action='store_true')
     p.add_argument('--no-wait', action='store_true')
     args = p.parse_args()
+    os.environ['FASTRTPS_DEFAULT_PROFILES_FILE'] = PROFILE    # acknowledgements in 50 ms
     ros_init()
     node = Node('sim_publisher')
     pubs = [node.create_publisher(Clock, '/clock', 100),

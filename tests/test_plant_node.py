@@ -69,7 +69,6 @@ def test_rov_plant_topics_types_and_rates(ros_graph):
 def test_nan_and_out_of_range_commands_rejected_plant_keeps_running(ros_graph):
     """The node's side of bad commands (taken over DDS, reported on /diagnostics, the process
     unharmed); what the plant does with every kind of bad command: test_fuzz_commands.py."""
-    from rclpy.duration import Duration
     diags = ros_graph.collect(DiagnosticArray, '/diagnostics', 100)
     odom = ros_graph.collect(Odometry, '/rov/odom', 1000)
     node = ros_graph.probe()
@@ -77,10 +76,11 @@ def test_nan_and_out_of_range_commands_rejected_plant_keeps_running(ros_graph):
     plant = ros_graph.start('vessel_sim', 'plant', ns='/rov', params={
         'vessel': 'rov', 'mode': 'realtime', 'rate': 2.0, 'duration': 8.0})
     assert ros_graph.spin_until(lambda: len(odom) > 20 and pub.get_subscription_count() > 0, 30.0)
+    # matched on our side: a reliable writer keeps what it sends from now on (3 samples, 10 deep)
+    # until the plant has it, however late the plant's side of the match comes
     pub.publish(ThrusterCommand(thrust=[math.nan, 0.0, 0.0, 0.0]))
     pub.publish(ThrusterCommand(thrust=[1.0, 2.0]))
     pub.publish(ThrusterCommand(thrust=[5000.0, 0.0, 0.0, 0.0]))
-    assert pub.wait_for_all_acked(Duration(seconds=20.0)), 'the plant never acknowledged them'
     n_before = len(odom)
 
     def reported():
