@@ -40,7 +40,8 @@ def test_the_scan_finds_what_importlib_metadata_finds():
     ours = {f'{kind}.{name}': value for (kind, name), (_, value) in registry.plugins().items()}
     theirs = {e.name: e.value for e in importlib.metadata.entry_points(group=registry.GROUP)}
     assert ours == theirs
-    assert {'rov', 'submarine', 'ship', 'hydrofoil'} <= set(registry.names())
+    built_in = [n for n, m in registry.vessels().items() if m.model.startswith('vessel_sim.')]
+    assert len(built_in) == 4, built_in
 
 
 def test_every_manifest_names_parts_that_exist():
@@ -123,3 +124,14 @@ def test_listing_the_vessels_imports_no_model():
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
                          check=True).stdout
     assert out.strip() == "['vessel_sim.models.base']"
+
+
+def test_the_readme_lists_every_file_the_test_boat_brings():
+    with open(os.path.join(ROOT, 'README.md')) as f:
+        text = f.read()
+    section = text.split('\n## Adding a vessel\n', 1)[1].split('\n## ', 1)[0]
+    listed = set(re.findall(r'^\| `([^`]+)` \|', section, re.M))
+    files = subprocess.run(['git', 'ls-files', 'tests/plugins'], cwd=ROOT, capture_output=True,
+                           text=True, check=True).stdout.split()
+    assert listed == {os.path.relpath(f, 'tests/plugins') for f in files}
+    assert 'test_boat' in registry.names()      # registered by that dist-info
