@@ -29,12 +29,22 @@ def start_paused(ros_graph, bag, *args, topics=('/clock',)):
     return proc, client
 
 
-def resume(ros_graph, proc, client):
-    """Resume the player (both sides matched: it waits for its own with --wait-for)."""
+def resume(ros_graph, proc, client, attempts=4):
+    """Resume the player (both sides of the topics matched: it waits for its own with
+    --wait-for) and wait for its answer, or for its exit at the end of the bag. The request is
+    sent again when no answer comes: an answer sent before the player's side of the match to
+    our client is complete is lost ('client will not receive response'), and resuming twice
+    is resuming once."""
     from std_srvs.srv import Trigger
-    future = client.call_async(Trigger.Request())
-    assert ros_graph.spin_until(lambda: future.done(), 10.0) and future.result().success, \
-        ros_graph.output(proc)
+    for _ in range(attempts):
+        future = client.call_async(Trigger.Request())
+        ros_graph.spin_until(lambda: future.done() or proc.poll() is not None, 5.0)
+        if future.done():
+            assert future.result().success, ros_graph.output(proc)
+            return
+        if proc.poll() is not None:
+            return
+    raise AssertionError('the player never answered ~/resume: ' + ros_graph.output(proc))
 
 
 def play(ros_graph, bag, *args, expect, topics=('/clock', '/rov/imu/data'), timeout=30.0,
