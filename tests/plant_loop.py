@@ -1,7 +1,7 @@
 """One vessel's plant in the test's process, without ROS: `VesselPlant` (runtime/vessel.py) on the
 world's tick engine (runtime/engine.py), as the plant node and the library loop run it, with
 every message it publishes kept decoded, per topic."""
-from vessel_sim.param_reader import ParamReader
+from vessel_sim.parameters import ParamReader
 from vessel_sim.runtime.engine import Engine
 from vessel_sim.runtime.vessel import VesselPlant
 from vessel_sim.runtime.world import World

@@ -8,7 +8,7 @@ import pytest
 
 from graph import ROOT
 from plant_loop import plant
-from vessel_sim.models.base import ParameterError
+from vessel_sim.parameters import ParameterError
 
 
 def one_line_error(**params):
