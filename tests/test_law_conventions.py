@@ -205,6 +205,9 @@ def test_a_law_binds_to_any_registered_vessel_and_its_params_file(tmp_path):
         ship.write_text(f.read().replace('\n  length:', '\n  length: 150.0 #', 1))
     assert make(Heading, Shell()).law.length != 150.0
     assert make(Heading, Shell(), params_file=str(ship)).law.length == 150.0
+    # bound to a vessel whose file lacks what it reads: an error naming the parameter
+    with pytest.raises(ParameterError, match="'vessel' = 'rov'.*model.length, which heading"):
+        make(Heading, Shell(), vessel='rov')
 
 
 def dvl(t_ns, surge):

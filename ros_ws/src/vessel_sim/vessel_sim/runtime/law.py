@@ -107,12 +107,13 @@ class Law:
         self.vessel = self.vessel or default
         params_file = self.params.text('params_file', '')
         try:
-            return load_vessel_config(self.vessel, params_file or None)
+            config = load_vessel_config(self.vessel, params_file or None)
         except ParameterError:
             raise
         except (ValueError, OSError, yaml.YAMLError) as e:
             raise ParameterError('params_file', params_file or self.vessel,
                                  f'a readable file ({" ".join(str(e).split())})') from None
+        return _Needed(config, '', self)
 
     def subscribe(self, topic, msg_type, handler, schedule=False):
         """`handler(msg)` at each message of `topic`; it returns REJECTED for one it does not
@@ -178,6 +179,21 @@ class Law:
 
     def log(self, text):
         self.context.log(0, text)
+
+
+class _Needed(dict):
+    """A vessel's parameter file (and its sections) as a law reads it: a key the file lacks
+    (the heading autopilot run for the ROV) is an error naming the `vessel` parameter, not a
+    KeyError from inside the law."""
+
+    def __init__(self, values, path, law):
+        super().__init__({k: _Needed(v, f'{path}{k}.', law) if isinstance(v, dict) else v
+                          for k, v in values.items()})
+        self.path, self.law = path, law
+
+    def __missing__(self, key):
+        raise ParameterError('vessel', self.law.vessel, f'a vessel whose parameter file has '
+                             f'{self.path}{key}, which {self.law.node_name} reads')
 
 
 class SetpointSchedule:
