@@ -7,6 +7,7 @@ import math
 import numpy as np
 
 from library_runs import REFERENCE, decoded, library_bag
+from vessel_sim import frames
 from vessel_sim.config import load_vessel_config
 
 
@@ -14,8 +15,7 @@ def test_the_boat_turns_to_its_setpoint_and_reaches_the_speed_its_damping_gives(
     msgs = decoded(library_bag(tmp_path, REFERENCE['test_boat'], 20.0))
     odom = msgs['/test_boat/odom']
     q = odom[-1][1].pose.pose.orientation
-    heading = math.pi / 2.0 - math.atan2(2.0 * (q.w * q.z + q.x * q.y),
-                                         1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+    heading = frames.marine_from_enu_quaternion([q.x, q.y, q.z, q.w])[2]
     assert abs(math.degrees(heading) - 60.0) < 1.0        # setpoint 1.0472 rad at t = 5 s
     m = load_vessel_config('test_boat')['model']
     a, b, force = m['damping_surge_quadratic'], m['damping_surge_linear'], 80.0   # law default

@@ -3,13 +3,13 @@ setpoint over the last quarter of the run."""
 import math
 
 import numpy as np
+from vessel_sim.metrics.rov import heading_from_odom    # the project's one, any vessel's odom
 
 
 def heading_hold(series, scenario):
     ns = scenario.get('namespace') or '/' + scenario['vessel']
     odom = series[f'{ns}/odom']
-    qx, qy, qz, qw = (odom[f'pose.pose.orientation.{k}'] for k in 'xyzw')
-    heading = np.pi / 2.0 - np.arctan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))
+    heading = heading_from_odom(odom)
     target = [s['fields']['heading'] for s in scenario.get('setpoints', [])
               if s['topic'] == 'setpoint/heading'][-1]
     last = odom['t'] >= 0.75 * float(scenario['duration'])
