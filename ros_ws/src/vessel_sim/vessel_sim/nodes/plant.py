@@ -150,6 +150,7 @@ class Plant:
             from .recorder import Recorder
             self.recorder = Recorder()
             self.recorder.local_topic('/clock', type_name(Clock), self.clock_pub)
+        self.executor = None            # spin()'s
         self.world = World([v for _, v in plants])
         grid = self.world.grid_ns
         self.period_every = max(1, int(round(period * 1e9 / grid)))
@@ -268,6 +269,12 @@ class Plant:
             self.recorder.close()
 
     def destroy_node(self):
+        # the executor first, as the runner does: collected later with its nodes' callbacks
+        # still registered, it aborts the process ('Destroying callback manager with callbacks
+        # remaining', seen once in CI at run_node's collection)
+        executor, self.executor = self.executor, None
+        if executor is not None:
+            executor.shutdown()
         if self.recorder is not None:
             self.recorder.destroy_node()
         for vn in self.nodes:
